@@ -1,0 +1,22 @@
+//! Sewing patterns for PersonalTailor: the data model, the JSON format, template sampling,
+//! panel classes, geometry, panel masks, validation and SVG/DXF exports.
+//!
+//! Everything is in cm, in each panel's own 2D frame with y up. The crate knows nothing of
+//! the network or the browser and builds for native targets and wasm32.
+
+pub mod curve;
+pub mod edge;
+pub mod json;
+pub mod panel;
+pub mod parameters;
+pub mod pattern;
+pub mod rotation;
+pub mod stitch;
+pub mod templates;
+
+pub use curve::Curve;
+pub use edge::Edge;
+pub use json::FormatError;
+pub use panel::Panel;
+pub use pattern::{Dialect, Pattern};
+pub use stitch::{Stitch, StitchSide};
