@@ -1,0 +1,73 @@
+# Sourced by scripts/serve and scripts/test: installs whatever of the toolchain is missing.
+# Everything comes from crates.io or Debian's packages; nothing is downloaded from elsewhere.
+set -euo pipefail
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export PATH="$HOME/.cargo/bin:$PATH"
+TRUNK_VERSION="0.21.14"
+
+say() { printf '\033[1m==> %s\033[0m\n' "$*"; }
+
+apt_install() {
+  if [ -z "${apt_updated:-}" ]; then
+    apt-get update -qq
+    apt_updated=1
+  fi
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@" >/dev/null
+}
+
+# The wasm32 target: rustup's first; Debian's rustc-web with -Zbuild-std where rustup cannot fetch it.
+ensure_wasm_target() {
+  if rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
+    return
+  fi
+  say "adding the wasm32-unknown-unknown target"
+  if rustup target add wasm32-unknown-unknown; then
+    return
+  fi
+  say "rustup could not fetch it: using Debian's rustc-web and building std from source"
+  apt_install rustc-web cargo-web rust-web-src lld-22
+  local shim="$repo_root/target/debian-wasm-shim"
+  mkdir -p "$shim"
+  cat >"$shim/cargo" <<'SHIM'
+#!/usr/bin/env bash
+# Debian's cargo for wasm32 builds, which then need the standard library built from source.
+export RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1
+if [[ " $* " == *wasm32-unknown-unknown* ]]; then
+  exec /usr/bin/cargo "$1" -Zbuild-std=std,panic_abort "${@:2}"
+fi
+exec /usr/bin/cargo "$@"
+SHIM
+  chmod +x "$shim/cargo"
+  export PATH="$shim:$PATH"
+}
+
+# wasm-bindgen-cli must equal the wasm-bindgen of Cargo.lock, or Trunk tries to download one.
+ensure_wasm_bindgen() {
+  local wanted
+  wanted=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' "$repo_root/Cargo.lock")
+  if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$wanted" ] ||
+    ! command -v wasm-bindgen-test-runner >/dev/null; then
+    say "installing wasm-bindgen-cli $wanted"
+    cargo install wasm-bindgen-cli --version "$wanted" --force
+  fi
+}
+
+ensure_trunk() {
+  if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
+    say "installing trunk $TRUNK_VERSION"
+    cargo install trunk --version "$TRUNK_VERSION" --locked --force
+  fi
+}
+
+ensure_chromium() {
+  if [ ! -x /usr/bin/chromium ] || [ ! -x /usr/bin/chromedriver ]; then
+    say "installing Debian's Chromium and ChromeDriver"
+    apt_install chromium chromium-driver
+  fi
+}
+
+ensure_wasm_target
+ensure_wasm_bindgen
+ensure_trunk
+cd "$repo_root"

@@ -1,0 +1,62 @@
+//! The app shell in a real browser: the compute backend it picks, and that it works offline.
+
+use e2e::page::{heading, wait_for_compute_status, wait_for_service_worker};
+use e2e::{Browser, ComputeMode, StaticServer, dist_dir};
+use model::compute::reference_checksum;
+use std::net::TcpStream;
+
+fn assert_correct_result(checksum: Option<f64>) {
+    let checksum = checksum.expect("the page shows its self-test checksum");
+    let expected = reference_checksum();
+    assert!(
+        (checksum - expected).abs() < 1e-3,
+        "self-test checksum {checksum} differs from the reference {expected}"
+    );
+}
+
+#[tokio::test]
+async fn with_webgpu_the_page_computes_on_webgpu() {
+    let server = StaticServer::start(&dist_dir());
+    let browser = Browser::launch(ComputeMode::WebGpu).await;
+    browser.client.goto(&server.url()).await.unwrap();
+    let status = wait_for_compute_status(&browser.client).await;
+    assert_eq!(status.state, "ready", "{}", status.text);
+    assert_eq!(status.backend, "webgpu", "{}", status.text);
+    assert!(status.text.contains("WebGPU ("), "{}", status.text);
+    assert_correct_result(status.checksum);
+    browser.close().await;
+}
+
+#[tokio::test]
+async fn without_webgpu_the_page_falls_back_to_the_cpu() {
+    let server = StaticServer::start(&dist_dir());
+    let browser = Browser::launch(ComputeMode::Cpu).await;
+    browser.client.goto(&server.url()).await.unwrap();
+    let status = wait_for_compute_status(&browser.client).await;
+    assert_eq!(status.state, "ready", "{}", status.text);
+    assert_eq!(status.backend, "cpu", "{}", status.text);
+    assert!(status.text.contains("CPU"), "{}", status.text);
+    assert_correct_result(status.checksum);
+    browser.close().await;
+}
+
+#[tokio::test]
+async fn after_one_visit_the_app_loads_with_the_server_stopped() {
+    let mut server = StaticServer::start(&dist_dir());
+    let browser = Browser::launch(ComputeMode::Cpu).await;
+    browser.client.goto(&server.url()).await.unwrap();
+    wait_for_compute_status(&browser.client).await;
+    wait_for_service_worker(&browser.client).await;
+
+    server.stop();
+    assert!(
+        TcpStream::connect(("127.0.0.1", server.port())).is_err(),
+        "the server is really gone"
+    );
+    browser.client.refresh().await.unwrap();
+    assert_eq!(heading(&browser.client).await, "PersonalTailor");
+    let status = wait_for_compute_status(&browser.client).await;
+    assert_eq!(status.state, "ready", "{}", status.text);
+    assert_correct_result(status.checksum);
+    browser.close().await;
+}
