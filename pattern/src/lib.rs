@@ -4,13 +4,17 @@
 //! Everything is in cm, in each panel's own 2D frame with y up. The crate knows nothing of
 //! the network or the browser and builds for native targets and wasm32.
 
+pub mod classes;
 pub mod curve;
 pub mod edge;
+pub mod geometry;
 pub mod json;
+pub mod normalize;
 pub mod panel;
 pub mod parameters;
 pub mod pattern;
 pub mod rotation;
+pub mod sampling;
 pub mod stitch;
 pub mod templates;
 
