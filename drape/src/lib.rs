@@ -1,10 +1,18 @@
 //! Synthetic garments: a body, cloth draping of sewing patterns, scans and the training dataset.
 
 pub mod body;
+pub mod checks;
 pub mod closest;
+pub mod cloth;
+pub mod constraints;
+pub mod drape;
+pub mod garment;
 pub mod mesh;
 pub mod obj;
+pub mod render;
+pub mod resample;
 pub mod sdf;
+pub mod solver;
 pub mod triangulate;
 pub mod vec3;
 
