@@ -129,9 +129,15 @@ mod tests {
         let m = aligned_mesh(BodyPose::TPose);
         assert_eq!(m.positions.len(), 23_752);
         let (lo, hi) = m.bounds();
-        assert!(lo.y > -112.0 && lo.y < -110.0, "feet near -112 (legs spread): {lo:?}");
+        assert!(
+            lo.y > -112.0 && lo.y < -110.0,
+            "feet near -112 (legs spread): {lo:?}"
+        );
         assert!((hi.y - 54.0).abs() < 0.5, "head top at 54: {hi:?}");
-        assert!((lo.x + 75.5).abs() < 1.0 && (hi.x - 75.5).abs() < 1.0, "arms reach x = +-75");
+        assert!(
+            (lo.x + 75.5).abs() < 1.0 && (hi.x - 75.5).abs() < 1.0,
+            "arms reach x = +-75"
+        );
         assert!(lo.z > -13.0 && hi.z < 15.0);
     }
 

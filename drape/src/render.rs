@@ -54,18 +54,23 @@ pub fn render_views(body: &TriMesh, cloth: &Cloth, yaws: &[f32], size: u32) -> R
     img
 }
 
-/// One orthographic view.
-struct View {
-    yaw: f32,
-    centre: Vec3,
-    scale: f32,
-    size: u32,
-    left: u32,
+/// One orthographic view looking horizontally, turned `yaw` radians about y.
+pub(crate) struct View {
+    /// The view's turn about y (radians; 0 looks at the front, along -z).
+    pub yaw: f32,
+    /// The world point at the picture's centre.
+    pub centre: Vec3,
+    /// Pixels per cm.
+    pub scale: f32,
+    /// The picture's width and height in pixels.
+    pub size: u32,
+    /// Where the picture starts in the image (pixels from the left).
+    pub left: u32,
 }
 
 impl View {
     /// Screen x, screen y (down) and depth (towards the viewer) of a world point.
-    fn project(&self, p: Vec3) -> Vec3 {
+    pub fn project(&self, p: Vec3) -> Vec3 {
         let q = p - self.centre;
         let (s, c) = self.yaw.sin_cos();
         let x = c * q.x - s * q.z;
@@ -89,11 +94,14 @@ impl View {
                 .normalized();
             let shade = 0.3 + 0.7 * n.dot(light).abs();
             let [r, g, bl] = colour(t).map(|v| (v * shade * 255.0).clamp(0.0, 255.0) as u8);
-            self.fill(img, depth, [a, b, c], Rgb([r, g, bl]));
+            self.fill(depth, [a, b, c], |x, y| {
+                img.put_pixel(self.left + x, y, Rgb([r, g, bl]))
+            });
         }
     }
 
-    fn fill(&self, img: &mut RgbImage, depth: &mut [f32], [a, b, c]: [Vec3; 3], rgb: Rgb<u8>) {
+    /// Rasterize a projected triangle into `depth`, calling `plot` for every pixel it wins.
+    pub fn fill(&self, depth: &mut [f32], [a, b, c]: [Vec3; 3], mut plot: impl FnMut(u32, u32)) {
         let area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
         if area.abs() < 1e-9 {
             return;
@@ -116,7 +124,7 @@ impl View {
                 let i = (y * self.size + x) as usize;
                 if z > depth[i] {
                     depth[i] = z;
-                    img.put_pixel(self.left + x, y, rgb);
+                    plot(x, y);
                 }
             }
         }

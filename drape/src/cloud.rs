@@ -1,0 +1,82 @@
+//! Point clouds sampled from a draped garment, with a panel label per point.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::cloth::Cloth;
+use crate::vec3::Vec3;
+
+/// Points on a garment's surface (cm) with the panel each lies on.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PointCloud {
+    /// The points.
+    pub points: Vec<Vec3>,
+    /// The panel of each point, as an index into the cloth's `panel_names`.
+    pub labels: Vec<u16>,
+}
+
+/// `n` points drawn uniformly by area over the cloth's triangles, deterministic by `seed`.
+pub fn sample_surface(cloth: &Cloth, n: usize, seed: u64) -> PointCloud {
+    let mesh = &cloth.mesh;
+    let mut cumulative = Vec::with_capacity(mesh.triangles.len());
+    let mut total = 0.0f64;
+    for t in 0..mesh.triangles.len() {
+        total += mesh.triangle_area(t) as f64;
+        cumulative.push(total);
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut cloud = PointCloud::default();
+    if total <= 0.0 {
+        return cloud;
+    }
+    for _ in 0..n {
+        let r = rng.random::<f64>() * total;
+        let t = cumulative
+            .partition_point(|&c| c < r)
+            .min(mesh.triangles.len() - 1);
+        let [a, b, c] = mesh.corners(t);
+        let (mut u, mut v) = (rng.random::<f32>(), rng.random::<f32>());
+        if u + v > 1.0 {
+            (u, v) = (1.0 - u, 1.0 - v);
+        }
+        cloud.points.push(a + (b - a) * u + (c - a) * v);
+        cloud
+            .labels
+            .push(cloth.labels[mesh.triangles[t][0] as usize]);
+    }
+    cloud
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::tests::sheet;
+
+    #[test]
+    fn samples_are_area_weighted_labelled_and_deterministic() {
+        let mut cloth = sheet(10, 1.0, 0.0);
+        for (i, p) in cloth.mesh.positions.iter().enumerate() {
+            cloth.labels[i] = u16::from(p.x >= 2.0);
+        }
+        cloth.panel_names.push("right".into());
+        let cloud = sample_surface(&cloth, 4000, 7);
+        assert_eq!(cloud, sample_surface(&cloth, 4000, 7));
+        assert_ne!(cloud, sample_surface(&cloth, 4000, 8));
+        assert!(
+            cloud
+                .points
+                .iter()
+                .all(|p| p.x.abs() <= 5.0 && p.z.abs() <= 5.0 && p.y == 0.0)
+        );
+        let left = cloud.points.iter().filter(|p| p.x < 0.0).count() as f32 / 4000.0;
+        assert!(
+            (left - 0.5).abs() < 0.03,
+            "half the area, half the points: {left}"
+        );
+        for (p, &l) in cloud.points.iter().zip(&cloud.labels) {
+            if p.x < 0.99 {
+                assert_eq!(l, 0);
+            }
+        }
+    }
+}
