@@ -9,6 +9,8 @@ pub mod curve;
 pub mod edge;
 pub mod geometry;
 pub mod json;
+pub mod mask;
+pub mod metrics;
 pub mod normalize;
 pub mod panel;
 pub mod parameters;

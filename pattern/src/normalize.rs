@@ -72,7 +72,7 @@ fn mirror(panel: &mut Panel) {
 }
 
 /// The index of the edge that starts nearest the lower-left corner of the vertices' box.
-fn lower_left_edge(panel: &Panel) -> usize {
+pub(crate) fn lower_left_edge(panel: &Panel) -> usize {
     let starts = panel.loop_points();
     let corner = starts
         .iter()
