@@ -1,0 +1,378 @@
+//! The training dataset: sample patterns from templates, drape them, and write point clouds,
+//! scans and ground truth, in parallel, resumably and deterministically by seed.
+//!
+//! Layout under the output folder:
+//! - `manifest.json`: the settings (seed, types, points per cloud, mesh edge, formats).
+//! - `<type>/<index:05>/pattern.json`: the ground-truth pattern (Korosteleva JSON, cm).
+//! - `<type>/<index:05>/points.bin`: the full surface sample, see [`crate::points_file`].
+//! - `<type>/<index:05>/scan.bin`: the scan-imitation subset of it, with noise.
+//! - `<type>/<index:05>/meta.json`: written last, so its presence marks the item done: whether
+//!   it was accepted, the seed and attempt used, the panels and their class slots, the quality
+//!   figures and every rejected attempt with its reasons.
+//! - `splits/{train,valid,test_seen,test_unseen}.txt`: accepted item folders, one per line.
+//! - `stats.json`: per type, items, attempts, rejections by reason; throughput.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::io;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use pattern::{classes, sampling, templates};
+use rayon::prelude::*;
+use serde_json::{Value, json};
+
+use crate::body::{Body, BodyPose};
+use crate::cloud::sample_surface;
+use crate::drape::{DrapeParams, drape};
+use crate::points_file::{LabelledCloud, NO_SLOT, encode};
+use crate::scan::{ScanParams, scan};
+
+/// Settings of a dataset run.
+#[derive(Clone, Debug)]
+pub struct DatagenConfig {
+    /// The output folder.
+    pub out: PathBuf,
+    /// Items per garment type.
+    pub per_type: usize,
+    /// The run's seed; every item's seed derives from it.
+    pub seed: u64,
+    /// The garment types (template names).
+    pub types: Vec<String>,
+    /// Points per surface sample.
+    pub points: usize,
+    /// Samples drawn per item before it is given up as failed.
+    pub attempts: u32,
+    /// The body.
+    pub pose: BodyPose,
+    /// Drape settings.
+    pub drape: DrapeParams,
+    /// Scan-imitation settings.
+    pub scan: ScanParams,
+}
+
+impl DatagenConfig {
+    /// Defaults for `out`, `per_type`, `seed` and all 19 garment types.
+    pub fn new(out: impl Into<PathBuf>, per_type: usize, seed: u64) -> Self {
+        DatagenConfig {
+            out: out.into(),
+            per_type,
+            seed,
+            types: templates::GARMENT_TYPES
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            points: 4096,
+            attempts: 4,
+            pose: BodyPose::TPose,
+            drape: DrapeParams::default(),
+            scan: ScanParams::default(),
+        }
+    }
+}
+
+/// Which part of the protocol (FACTS §5) an item belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Split {
+    /// Training items of seen types (80%).
+    Train,
+    /// Validation items of seen types (10%).
+    Valid,
+    /// Test items of seen types (10%).
+    TestSeen,
+    /// Every item of an unseen type.
+    TestUnseen,
+}
+
+impl Split {
+    /// The split's file name stem.
+    pub fn name(self) -> &'static str {
+        match self {
+            Split::Train => "train",
+            Split::Valid => "valid",
+            Split::TestSeen => "test_seen",
+            Split::TestUnseen => "test_unseen",
+        }
+    }
+}
+
+/// A 64-bit mix of the run seed, a type, an item index and an attempt (SplitMix64 steps).
+pub fn item_seed(seed: u64, garment_type: &str, index: usize, attempt: u32) -> u64 {
+    let mut h = seed ^ 0x9E37_79B9_7F4A_7C15;
+    for b in garment_type
+        .bytes()
+        .map(u64::from)
+        .chain([index as u64, attempt as u64])
+    {
+        h = (h ^ b).wrapping_add(0x9E37_79B9_7F4A_7C15);
+        h = (h ^ (h >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        h = (h ^ (h >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        h ^= h >> 31;
+    }
+    h
+}
+
+/// The split of item `index` of `garment_type`.
+pub fn split_of(seed: u64, garment_type: &str, index: usize) -> Split {
+    if !templates::SEEN_TYPES.contains(&garment_type) {
+        return Split::TestUnseen;
+    }
+    match item_seed(seed, garment_type, index, u32::MAX) % 10 {
+        0 => Split::Valid,
+        1 => Split::TestSeen,
+        _ => Split::Train,
+    }
+}
+
+/// The folder of one item, relative to the output folder.
+pub fn item_dir(garment_type: &str, index: usize) -> PathBuf {
+    Path::new(garment_type).join(format!("{index:05}"))
+}
+
+/// Generate (or, when its `meta.json` exists, read back) one item; returns its meta record.
+pub fn generate_item(
+    cfg: &DatagenConfig,
+    body: &Body,
+    garment_type: &str,
+    index: usize,
+) -> io::Result<Value> {
+    let dir = cfg.out.join(item_dir(garment_type, index));
+    let meta_path = dir.join("meta.json");
+    if let Ok(text) = fs::read_to_string(&meta_path) {
+        if let Ok(meta) = serde_json::from_str::<Value>(&text) {
+            return Ok(meta);
+        }
+    }
+    let template = templates::template(garment_type).ok_or_else(|| {
+        io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("no template {garment_type}"),
+        )
+    })?;
+    let mut rejected = Vec::new();
+    let mut drape_ms = Vec::new();
+    for attempt in 0..cfg.attempts {
+        let seed = item_seed(cfg.seed, garment_type, index, attempt);
+        let pattern = match sampling::sample(&template, seed) {
+            Ok(p) => p,
+            Err(e) => {
+                rejected.push(json!({"attempt": attempt, "reasons": [format!("sample: {e}")], "kinds": ["sample"]}));
+                continue;
+            }
+        };
+        let start = Instant::now();
+        let draped = match drape(&pattern, body, &cfg.drape) {
+            Ok(d) => d,
+            Err(e) => {
+                rejected.push(json!({"attempt": attempt, "reasons": [format!("garment: {e}")], "kinds": ["garment"]}));
+                continue;
+            }
+        };
+        drape_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        if !draped.accepted() {
+            rejected.push(json!({
+                "attempt": attempt,
+                "reasons": draped.rejections.iter().map(|r| r.to_string()).collect::<Vec<_>>(),
+                "kinds": draped.rejections.iter().map(|r| r.kind()).collect::<Vec<_>>(),
+            }));
+            continue;
+        }
+        let cloth = &draped.cloth;
+        let slots: Vec<u8> = cloth
+            .panel_names
+            .iter()
+            .map(|n| classes::class_slot(garment_type, n).map_or(NO_SLOT, |s| s as u8))
+            .collect();
+        let full = sample_surface(cloth, cfg.points, seed);
+        let seen = scan(&full, &[&cloth.mesh, &body.mesh], &cfg.scan, seed ^ 1);
+        let label = |c: crate::cloud::PointCloud| LabelledCloud {
+            slots: c.labels.iter().map(|&l| slots[l as usize]).collect(),
+            cloud: c,
+        };
+        fs::create_dir_all(&dir)?;
+        fs::write(dir.join("pattern.json"), pattern.to_json())?;
+        fs::write(dir.join("points.bin"), encode(&label(full)))?;
+        fs::write(dir.join("scan.bin"), encode(&label(seen)))?;
+        let q = draped.quality;
+        let meta = json!({
+            "type": garment_type, "index": index, "accepted": true, "seed": seed, "attempt": attempt,
+            "split": split_of(cfg.seed, garment_type, index).name(),
+            "panels": cloth.panel_names, "slots": slots,
+            "quality": {"mean_stitch_gap": q.mean_stitch_gap, "max_stitch_gap": q.max_stitch_gap,
+                        "inside_share": q.inside_share, "max_strain": q.max_strain},
+            "sim": {"sew_frames": draped.stats.sew_frames, "drape_frames": draped.stats.drape_frames,
+                    "vertices": cloth.mesh.positions.len()},
+            "drape_ms": drape_ms, "rejected": rejected,
+        });
+        fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;
+        return Ok(meta);
+    }
+    let meta = json!({
+        "type": garment_type, "index": index, "accepted": false,
+        "split": split_of(cfg.seed, garment_type, index).name(),
+        "drape_ms": drape_ms, "rejected": rejected,
+    });
+    fs::create_dir_all(&dir)?;
+    fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;
+    Ok(meta)
+}
+
+/// Run the whole dataset in parallel; writes the manifest, splits and stats, returns the stats.
+pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
+    fs::create_dir_all(&cfg.out)?;
+    fs::write(
+        cfg.out.join("manifest.json"),
+        serde_json::to_string_pretty(&json!({
+            "format_version": 1, "seed": cfg.seed, "per_type": cfg.per_type, "types": cfg.types,
+            "points": cfg.points, "attempts": cfg.attempts, "body": cfg.pose.name(),
+            "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_noise_cm": cfg.scan.noise,
+            "point_files": "PTPC v1: magic, u32 version, u32 n, n*3 f32 cm, n u16 panel, n u8 slot",
+        }))?,
+    )?;
+    let body = Body::shared(cfg.pose);
+    let items: Vec<(String, usize)> = cfg
+        .types
+        .iter()
+        .flat_map(|t| (0..cfg.per_type).map(move |i| (t.clone(), i)))
+        .collect();
+    let bar = if progress {
+        ProgressBar::new(items.len() as u64)
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} items, {per_sec}, eta {eta}")
+            .expect("valid template"),
+    );
+    let start = Instant::now();
+    let metas: Vec<Value> = items
+        .par_iter()
+        .map(|(t, i)| {
+            let m = generate_item(cfg, body, t, *i);
+            bar.inc(1);
+            m
+        })
+        .collect::<io::Result<_>>()?;
+    bar.finish_and_clear();
+    let elapsed = start.elapsed().as_secs_f64();
+    write_splits(cfg, &metas)?;
+    let stats = summarize(&metas, elapsed);
+    fs::write(
+        cfg.out.join("stats.json"),
+        serde_json::to_string_pretty(&stats)?,
+    )?;
+    Ok(stats)
+}
+
+fn write_splits(cfg: &DatagenConfig, metas: &[Value]) -> io::Result<()> {
+    let mut lists: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+    for s in [
+        Split::Train,
+        Split::Valid,
+        Split::TestSeen,
+        Split::TestUnseen,
+    ] {
+        lists.insert(s.name(), Vec::new());
+    }
+    for m in metas.iter().filter(|m| m["accepted"] == true) {
+        let (t, i) = (
+            m["type"].as_str().unwrap_or(""),
+            m["index"].as_u64().unwrap_or(0) as usize,
+        );
+        let split = m["split"].as_str().unwrap_or("train");
+        if let Some(list) = lists.get_mut(split) {
+            list.push(item_dir(t, i).to_string_lossy().into_owned());
+        }
+    }
+    fs::create_dir_all(cfg.out.join("splits"))?;
+    for (name, list) in lists {
+        let text: String = list.iter().map(|l| format!("{l}\n")).collect();
+        fs::write(cfg.out.join("splits").join(format!("{name}.txt")), text)?;
+    }
+    Ok(())
+}
+
+/// Per-type counts of items, attempts and rejection reasons, and the run's throughput.
+pub fn summarize(metas: &[Value], elapsed_s: f64) -> Value {
+    let mut per_type: BTreeMap<String, Value> = BTreeMap::new();
+    let (mut drapes, mut drape_ms) = (0usize, 0.0f64);
+    let mut accepted_total = 0;
+    for m in metas {
+        let t = m["type"].as_str().unwrap_or("?").to_string();
+        let e = per_type.entry(t).or_insert_with(|| {
+            json!({"items": 0, "accepted": 0, "attempts": 0, "rejected_attempts": 0, "reasons": {}})
+        });
+        let rejected = m["rejected"].as_array().cloned().unwrap_or_default();
+        let accepted = m["accepted"] == true;
+        accepted_total += usize::from(accepted);
+        let add =
+            |v: &mut Value, k: &str, n: usize| v[k] = json!(v[k].as_u64().unwrap_or(0) + n as u64);
+        add(e, "items", 1);
+        add(e, "accepted", usize::from(accepted));
+        add(e, "attempts", rejected.len() + usize::from(accepted));
+        add(e, "rejected_attempts", rejected.len());
+        for r in &rejected {
+            for k in r["kinds"].as_array().into_iter().flatten() {
+                let k = k.as_str().unwrap_or("?");
+                let reasons = &mut e["reasons"];
+                reasons[k] = json!(reasons[k].as_u64().unwrap_or(0) + 1);
+            }
+        }
+        for ms in m["drape_ms"].as_array().into_iter().flatten() {
+            drapes += 1;
+            drape_ms += ms.as_f64().unwrap_or(0.0);
+        }
+    }
+    for v in per_type.values_mut() {
+        let attempts = v["attempts"].as_f64().unwrap_or(0.0).max(1.0);
+        v["rejection_rate"] = json!(v["rejected_attempts"].as_f64().unwrap_or(0.0) / attempts);
+    }
+    json!({
+        "items": metas.len(), "accepted": accepted_total, "drapes": drapes,
+        "mean_drape_ms": drape_ms / drapes.max(1) as f64,
+        "elapsed_s": elapsed_s,
+        "accepted_per_minute": accepted_total as f64 / elapsed_s.max(1e-9) * 60.0,
+        "drapes_per_minute": drapes as f64 / elapsed_s.max(1e-9) * 60.0,
+        "per_type": per_type,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seeds_are_stable_and_distinct() {
+        assert_eq!(item_seed(1, "tee", 3, 0), item_seed(1, "tee", 3, 0));
+        assert_ne!(item_seed(1, "tee", 3, 0), item_seed(1, "tee", 3, 1));
+        assert_ne!(item_seed(1, "tee", 3, 0), item_seed(1, "dress", 3, 0));
+        assert_ne!(item_seed(1, "tee", 3, 0), item_seed(2, "tee", 3, 0));
+    }
+
+    #[test]
+    fn splits_follow_the_protocol() {
+        assert!((0..50).all(|i| split_of(7, "dress", i) == Split::TestUnseen));
+        let splits: Vec<Split> = (0..1000).map(|i| split_of(7, "tee", i)).collect();
+        let share = |s: Split| splits.iter().filter(|&&x| x == s).count() as f32 / 1000.0;
+        assert!((share(Split::Train) - 0.8).abs() < 0.04);
+        assert!((share(Split::Valid) - 0.1).abs() < 0.03);
+        assert!((share(Split::TestSeen) - 0.1).abs() < 0.03);
+    }
+
+    #[test]
+    fn summary_counts_rejections_by_type_and_reason() {
+        let metas = vec![
+            json!({"type": "tee", "accepted": true, "drape_ms": [10.0, 20.0],
+                   "rejected": [{"kinds": ["stretched", "inside_body"]}]}),
+            json!({"type": "tee", "accepted": false, "drape_ms": [30.0], "rejected": [{"kinds": ["stretched"]}]}),
+        ];
+        let s = summarize(&metas, 60.0);
+        assert_eq!(s["accepted"], 1);
+        assert_eq!(s["mean_drape_ms"], 20.0);
+        let tee = &s["per_type"]["tee"];
+        assert_eq!(tee["attempts"], 3);
+        assert_eq!(tee["reasons"]["stretched"], 2);
+        assert!((tee["rejection_rate"].as_f64().unwrap() - 2.0 / 3.0).abs() < 1e-9);
+    }
+}
