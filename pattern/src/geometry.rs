@@ -83,6 +83,15 @@ impl Panel {
     }
 }
 
+/// The shoelace area of a closed polygon (positive when counter-clockwise).
+pub fn polygon_signed_area(points: &[Point]) -> f64 {
+    let n = points.len();
+    (0..n)
+        .map(|i| points[i].to_vec2().cross(points[(i + 1) % n].to_vec2()))
+        .sum::<f64>()
+        / 2.0
+}
+
 /// Whether two non-neighbouring sides of a closed polygon cross each other.
 pub fn polygon_self_intersects(points: &[Point]) -> bool {
     let n = points.len();

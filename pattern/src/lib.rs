@@ -7,6 +7,7 @@
 pub mod classes;
 pub mod curve;
 pub mod edge;
+pub mod export;
 pub mod geometry;
 pub mod json;
 pub mod mask;
@@ -19,6 +20,7 @@ pub mod rotation;
 pub mod sampling;
 pub mod stitch;
 pub mod templates;
+pub mod validation;
 
 pub use curve::Curve;
 pub use edge::Edge;

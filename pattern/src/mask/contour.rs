@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use kurbo::Point;
 
 use super::Mask;
+use crate::geometry::polygon_signed_area as signed_area;
 
 /// A crossing between two neighbouring pixels of different value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -96,15 +97,6 @@ pub fn trace_outer_contour(mask: &Mask) -> Vec<Point> {
         }
     }
     best
-}
-
-/// The shoelace area of a closed polygon (positive counter-clockwise).
-pub(crate) fn signed_area(points: &[Point]) -> f64 {
-    let n = points.len();
-    (0..n)
-        .map(|i| points[i].to_vec2().cross(points[(i + 1) % n].to_vec2()))
-        .sum::<f64>()
-        / 2.0
 }
 
 #[cfg(test)]

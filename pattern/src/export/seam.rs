@@ -1,0 +1,81 @@
+//! The seam-allowance (cut) line: the sewing line offset outwards, with mitred corners.
+
+use kurbo::{Point, Vec2};
+
+use crate::panel::Panel;
+
+/// The default seam allowance in cm.
+pub const DEFAULT_SEAM_ALLOWANCE_CM: f64 = 1.0;
+
+/// Flattening tolerance (cm) of the sewing line before offsetting.
+const FLATTEN_CM: f64 = 0.02;
+
+/// A mitre longer than this many widths is cut off square (two points).
+const MITRE_LIMIT: f64 = 4.0;
+
+/// The outline offset outwards by `width` cm, as a closed polygon in panel coordinates.
+pub fn seam_allowance_outline(panel: &Panel, width: f64) -> Vec<Point> {
+    let mut points = panel.flatten(FLATTEN_CM);
+    points.dedup_by(|a, b| (*a - *b).hypot() < 1e-9);
+    if panel.signed_area() < 0.0 {
+        points.reverse();
+    }
+    let n = points.len();
+    if n < 3 || width == 0.0 {
+        return points;
+    }
+    let outward = |i: usize| {
+        let d = (points[(i + 1) % n] - points[i]).normalize();
+        Vec2::new(d.y, -d.x)
+    };
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let prev = (i + n - 1) % n;
+        let (a, b) = (outward(prev), outward(i));
+        let bisector = a + b;
+        let cos_half = (bisector.hypot() / 2.0).max(1e-9);
+        let mitre = bisector.normalize() * (width / cos_half);
+        if bisector.hypot() < 1e-9 || 1.0 / cos_half > MITRE_LIMIT {
+            out.push(points[i] + a * width);
+            out.push(points[i] + b * width);
+        } else {
+            out.push(points[i] + mitre);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_allowance_has_mitred_corners() {
+        let p = Panel::polygon(vec![
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Point::new(10.0, 10.0),
+            Point::new(0.0, 10.0),
+        ]);
+        let out = seam_allowance_outline(&p, 1.0);
+        assert_eq!(out.len(), 4);
+        let near = |q: Point| out.iter().any(|p| (*p - q).hypot() < 1e-9);
+        assert!(near(Point::new(-1.0, -1.0)));
+        assert!(near(Point::new(11.0, 11.0)));
+    }
+
+    #[test]
+    fn allowance_grows_the_area_by_about_perimeter_times_width() {
+        let mut p = Panel::polygon(vec![
+            Point::new(0.0, 0.0),
+            Point::new(20.0, 0.0),
+            Point::new(20.0, 10.0),
+            Point::new(0.0, 10.0),
+        ]);
+        p.vertices.reverse();
+        let out = seam_allowance_outline(&p, 1.5);
+        let area = crate::geometry::polygon_signed_area(&out);
+        let expected = 200.0 + 60.0 * 1.5 + 4.0 * 1.5 * 1.5;
+        assert!((area - expected).abs() < 1e-6, "{area}");
+    }
+}
