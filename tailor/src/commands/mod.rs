@@ -1,0 +1,17 @@
+//! One module per subcommand, and what they share.
+
+pub mod render;
+pub mod sample;
+pub mod validate;
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use pattern::Pattern;
+
+/// Reads a pattern file (JSON).
+pub fn read_pattern(path: &Path) -> Result<Pattern> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    Pattern::from_json(&text).with_context(|| format!("parsing {}", path.display()))
+}

@@ -1,0 +1,43 @@
+//! `tailor`: the native command-line tool for batch and data work on sewing patterns.
+
+mod commands;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Batch and data work on sewing patterns.
+#[derive(Parser)]
+#[command(name = "tailor", version, about)]
+struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// The subcommands, one module each in `commands/`.
+#[derive(Subcommand)]
+enum Command {
+    /// Check a pattern; exits with status 1 and lists the problems when it is invalid.
+    Validate(commands::validate::Args),
+    /// Export a pattern as SVG (and optionally DXF-AAMA) for printing and cutting.
+    Render(commands::render::Args),
+    /// Draw a random sample of a template.
+    Sample(commands::sample::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Validate(args) => commands::validate::run(args),
+        Command::Render(args) => commands::render::run(args),
+        Command::Sample(args) => commands::sample::run(args),
+    };
+    match result {
+        Ok(code) => code,
+        Err(error) => {
+            eprintln!("tailor: {error:#}");
+            ExitCode::from(2)
+        }
+    }
+}

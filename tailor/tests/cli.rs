@@ -1,0 +1,113 @@
+//! End-to-end tests of the `tailor` binary.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn tailor(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tailor-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn sample_then_validate_then_render() {
+    let sample = scratch("tee.json");
+    let out = tailor(&[
+        "sample",
+        "tee",
+        "--seed",
+        "4",
+        "-o",
+        sample.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let out = tailor(&["validate", sample.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+
+    let (svg, dxf) = (scratch("tee.svg"), scratch("tee.dxf"));
+    let out = tailor(&[
+        "render",
+        sample.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+        "--dxf",
+        dxf.to_str().unwrap(),
+        "--seam-allowance",
+        "1.5",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        std::fs::read_to_string(&svg)
+            .unwrap()
+            .contains("data-panel=\"front\"")
+    );
+    assert!(
+        std::fs::read_to_string(&dxf)
+            .unwrap()
+            .contains("Piece Name: front")
+    );
+}
+
+#[test]
+fn same_seed_writes_the_same_sample() {
+    let (a, b) = (scratch("a.json"), scratch("b.json"));
+    for path in [&a, &b] {
+        let out = tailor(&[
+            "sample",
+            "skirt_2_panels",
+            "--seed",
+            "9",
+            "-o",
+            path.to_str().unwrap(),
+        ]);
+        assert!(out.status.success());
+    }
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+}
+
+#[test]
+fn an_invalid_pattern_exits_1_and_names_the_problem() {
+    let bad = scratch("bad.json");
+    std::fs::write(
+        &bad,
+        r#"{"pattern": {"panels": {"p": {"vertices": [[0, 0], [1, 0], [0, 1]],
+            "edges": [{"endpoints": [0, 1]}, {"endpoints": [1, 2]}, {"endpoints": [2, 0]}]}},
+          "stitches": [[{"panel": "p", "edge": 0}, {"panel": "q", "edge": 1}]]}}"#,
+    )
+    .unwrap();
+    let out = tailor(&["validate", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("panel \"q\" does not exist"));
+}
+
+#[test]
+fn an_unknown_template_is_an_error() {
+    let out = tailor(&[
+        "sample",
+        "kilt",
+        "-o",
+        scratch("kilt.json").to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("bundled template"));
+}
