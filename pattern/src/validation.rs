@@ -107,17 +107,17 @@ pub fn validate(pattern: &Pattern) -> Vec<Problem> {
                 }
             }
         }
-        if let [a, b] = lengths[..] {
-            if (a - b).abs() > STITCH_LENGTH_TOLERANCE {
-                let [x, y] = &stitch.sides;
-                problems.push(Problem {
-                    severity: Severity::Warning,
-                    message: format!(
-                        "stitch {s}: panel {:?} edge {} is {a:.2} cm but panel {:?} edge {} is {b:.2} cm",
-                        x.panel, x.edge, y.panel, y.edge
-                    ),
-                });
-            }
+        if let [a, b] = lengths[..]
+            && (a - b).abs() > STITCH_LENGTH_TOLERANCE
+        {
+            let [x, y] = &stitch.sides;
+            problems.push(Problem {
+                severity: Severity::Warning,
+                message: format!(
+                    "stitch {s}: panel {:?} edge {} is {a:.2} cm but panel {:?} edge {} is {b:.2} cm",
+                    x.panel, x.edge, y.panel, y.edge
+                ),
+            });
         }
     }
     for (side, stitches) in uses {

@@ -29,17 +29,16 @@ pub fn seam_allowance_outline(panel: &Panel, width: f64) -> Vec<Point> {
         Vec2::new(d.y, -d.x)
     };
     let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let prev = (i + n - 1) % n;
-        let (a, b) = (outward(prev), outward(i));
+    for (i, &corner) in points.iter().enumerate() {
+        let (a, b) = (outward((i + n - 1) % n), outward(i));
         let bisector = a + b;
         let cos_half = (bisector.hypot() / 2.0).max(1e-9);
         let mitre = bisector.normalize() * (width / cos_half);
         if bisector.hypot() < 1e-9 || 1.0 / cos_half > MITRE_LIMIT {
-            out.push(points[i] + a * width);
-            out.push(points[i] + b * width);
+            out.push(corner + a * width);
+            out.push(corner + b * width);
         } else {
-            out.push(points[i] + mitre);
+            out.push(corner + mitre);
         }
     }
     out

@@ -108,9 +108,18 @@ mod tests {
     }
 
     #[test]
-    fn canonical_frame_holds_the_largest_sampled_panel() {
-        // Measured over 200 samples of every garment type: the widest panel is 161 cm.
-        assert!(MASK_EXTENT_CM > 161.0 + 2.0 * CM_PER_PIXEL);
+    fn canonical_frame_holds_the_widest_sampled_panels() {
+        // Jackets and tees have the widest panels (up to 161 cm over 200 samples of each type).
+        for name in ["jacket", "tee", "skirt_4_panels"] {
+            let t = crate::templates::template(name).unwrap();
+            for seed in 0..20 {
+                let s = crate::sampling::sample(&t, seed).unwrap();
+                for (panel_name, panel) in &s.panels {
+                    let mask = rasterize(panel);
+                    assert!(!mask.touches_border(), "{name}/{panel_name} seed {seed}");
+                }
+            }
+        }
     }
 
     #[test]
