@@ -3,3 +3,27 @@
 //! (flex, native and wasm) and on the GPU (wgpu natively, WebGPU in the browser).
 
 pub mod compute;
+
+pub mod confidence_head;
+pub mod fusion;
+pub mod global_encoder;
+pub mod local_encoder;
+pub mod losses;
+pub mod mask_head;
+pub mod network;
+pub mod normalize;
+pub mod outline_head;
+pub mod panel_decoder;
+pub mod patch_tensors;
+pub mod patches;
+pub mod placement_head;
+pub mod prompt_encoder;
+pub mod sinkhorn;
+pub mod sketch_encoder;
+pub mod stitch_assignment;
+pub mod stitch_graph;
+pub mod text_projector;
+pub mod text_prompts;
+
+/// Number of panel class slots, one per class of NeuralTailor's class file, in its order.
+pub const SLOT_COUNT: usize = 23;
