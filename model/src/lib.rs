@@ -2,6 +2,7 @@
 //! the stitch graph, written once over burn's run-time `Device` so the same code runs on the CPU
 //! (flex, native and wasm) and on the GPU (wgpu natively, WebGPU in the browser).
 
+pub mod batch;
 pub mod compute;
 
 pub mod confidence_head;
@@ -22,8 +23,10 @@ pub mod sinkhorn;
 pub mod sketch_encoder;
 pub mod stitch_assignment;
 pub mod stitch_graph;
+pub mod synthetic;
 pub mod text_projector;
 pub mod text_prompts;
+pub mod training;
 
 /// Number of panel class slots, one per class of NeuralTailor's class file, in its order.
 pub const SLOT_COUNT: usize = 23;

@@ -49,7 +49,7 @@ impl PlacementHead {
             .output
             .forward(self.activation.forward(self.hidden.forward(slots)));
         let raw = out.clone().slice([0..batch, 0..count, 0..4]);
-        let length = raw.clone().powi_scalar(2).sum_dim(2).sqrt() + 1e-6;
+        let length = (raw.clone().powi_scalar(2).sum_dim(2) + 1e-12).sqrt();
         Placement {
             rotation: raw / length,
             translation: out.slice([0..batch, 0..count, 4..7]),

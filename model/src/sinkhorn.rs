@@ -34,7 +34,7 @@ pub struct Association {
 /// The squared distance between unit-normalized features, divided by 4 so it lies in `[0, 1]`:
 /// prompts `[B, S, D]` against patches `[B, g, D]` give `[B, S, g]`.
 pub fn normalized_mse_cost(prompts: Tensor<3>, patches: Tensor<3>) -> Tensor<3> {
-    let unit = |x: Tensor<3>| x.clone() / (x.powi_scalar(2).sum_dim(2).sqrt() + 1e-6);
+    let unit = |x: Tensor<3>| x.clone() / (x.powi_scalar(2).sum_dim(2) + 1e-12).sqrt();
     let (p, f) = (unit(prompts), unit(patches));
     let p2 = p.clone().powi_scalar(2).sum_dim(2);
     let f2 = f.clone().powi_scalar(2).sum_dim(2).swap_dims(1, 2);
