@@ -18,6 +18,7 @@ pub mod panel_decoder;
 pub mod patch_tensors;
 pub mod patches;
 pub mod placement_head;
+pub mod predictor;
 pub mod prompt_encoder;
 pub mod sinkhorn;
 pub mod sketch_encoder;
@@ -27,6 +28,7 @@ pub mod synthetic;
 pub mod text_projector;
 pub mod text_prompts;
 pub mod training;
+pub mod weights;
 
 /// Number of panel class slots, one per class of NeuralTailor's class file, in its order.
 pub const SLOT_COUNT: usize = 23;
