@@ -89,8 +89,8 @@ mod tests {
         let encoder = SketchEncoderConfig::new(8).with_hidden(4).init(&device);
         let strokes = Tensor::<3>::random([2, 6, 3], Distribution::Default, &device);
         let both = encoder.forward(strokes.clone());
-        let first = encoder.forward(strokes.slice([0..1]));
-        both.slice([0..1])
+        let first = encoder.forward(strokes.narrow(0, 0, 1));
+        both.narrow(0, 0, 1)
             .into_data()
             .assert_approx_eq::<f32>(&first.into_data(), Default::default());
     }
