@@ -1,50 +1,87 @@
 //! Mask round trip over every panel of sampled templates, scored with Panel L2.
 //!
-//! `cargo run --release -p pattern --example mask_round_trip -- [SEEDS] [--edge-count]`
-//! (`--edge-count` gives the vectorizer the true number of edges).
+//! `cargo run --release -p pattern --example mask_round_trip -- [SEEDS]` (default 20 seeds of
+//! every garment type). Prints, per type and overall, the mean, median and 95th percentile of
+//! Panel L2 between each sampled panel and its rasterized-then-vectorized copy, the share of
+//! panels that come back with the same number of edges, and the share of edges (of those
+//! panels) whose kind — straight, quadratic, cubic — comes back the same.
 
-use pattern::mask::{rasterize, vectorize, vectorize_with_edge_count};
+use pattern::mask::{rasterize, vectorize};
 use pattern::metrics::panel_l2;
 use pattern::sampling::sample;
 use pattern::templates::{GARMENT_TYPES, template};
+use pattern::{Curve, Panel};
+
+/// The round-trip figures of a set of panels.
+#[derive(Default)]
+struct Tally {
+    l2: Vec<f64>,
+    same_count: usize,
+    edges: usize,
+    same_kind: usize,
+}
+
+impl Tally {
+    fn add(&mut self, truth: &Panel, back: &Panel) {
+        let centre = truth.bounding_box().center().to_vec2();
+        let mut centred = truth.clone();
+        centred.vertices.iter_mut().for_each(|v| *v -= centre);
+        self.l2.push(panel_l2(back, &centred));
+        if back.edges.len() == truth.edges.len() {
+            self.same_count += 1;
+            let kind = |c: &Curve| std::mem::discriminant(c);
+            self.edges += truth.edges.len();
+            self.same_kind += truth
+                .edges
+                .iter()
+                .zip(&back.edges)
+                .filter(|(a, b)| kind(&a.curve) == kind(&b.curve))
+                .count();
+        }
+    }
+
+    fn merge(&mut self, other: &Tally) {
+        self.l2.extend_from_slice(&other.l2);
+        self.same_count += other.same_count;
+        self.edges += other.edges;
+        self.same_kind += other.same_kind;
+    }
+
+    fn line(&self, name: &str) -> String {
+        let mut sorted = self.l2.clone();
+        sorted.sort_by(f64::total_cmp);
+        let n = sorted.len().max(1);
+        let quantile = |q: f64| sorted[((q * (n - 1) as f64).round() as usize).min(n - 1)];
+        format!(
+            "{name:24} {:5} panels  Panel L2 mean {:6.3} median {:6.3} p95 {:6.3} cm  \
+             same edge count {:5.1}%  same edge kind {:5.1}%",
+            sorted.len(),
+            sorted.iter().sum::<f64>() / n as f64,
+            quantile(0.5),
+            quantile(0.95),
+            self.same_count as f64 * 100.0 / n as f64,
+            self.same_kind as f64 * 100.0 / self.edges.max(1) as f64,
+        )
+    }
+}
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let seeds: u64 = args.iter().find_map(|a| a.parse().ok()).unwrap_or(10);
-    let hinted = args.iter().any(|a| a == "--edge-count");
-    let (mut total, mut count, mut same) = (0.0, 0usize, 0usize);
+    let seeds: u64 = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse().ok())
+        .unwrap_or(20);
+    let mut all = Tally::default();
     for name in GARMENT_TYPES {
         let t = template(name).expect("bundled");
-        let (mut l2_sum, mut n, mut matched) = (0.0, 0usize, 0usize);
+        let mut tally = Tally::default();
         for seed in 0..seeds {
             for panel in sample(&t, seed).expect("samples").panels.values() {
-                let mask = rasterize(panel);
-                let back = if hinted {
-                    vectorize_with_edge_count(&mask, panel.edges.len())
-                } else {
-                    vectorize(&mask)
-                }
-                .expect("a panel");
-                let centre = panel.bounding_box().center().to_vec2();
-                let mut truth = panel.clone();
-                truth.vertices.iter_mut().for_each(|v| *v -= centre);
-                l2_sum += panel_l2(&back, &truth);
-                matched += (back.edges.len() == panel.edges.len()) as usize;
-                n += 1;
+                let back = vectorize(&rasterize(panel)).expect("a panel");
+                tally.add(panel, &back);
             }
         }
-        println!(
-            "{name:24} Panel L2 {:6.2} cm   same edge count {:5.1}%",
-            l2_sum / n as f64,
-            matched as f64 * 100.0 / n as f64
-        );
-        total += l2_sum;
-        count += n;
-        same += matched;
+        println!("{}", tally.line(name));
+        all.merge(&tally);
     }
-    println!(
-        "all {count} panels: mean Panel L2 {:.2} cm, same edge count {:.1}%",
-        total / count as f64,
-        same as f64 * 100.0 / count as f64
-    );
+    println!("{}", all.line("all"));
 }
