@@ -25,7 +25,7 @@ pub struct TrainingExample {
     pub use_sketch: Vec<bool>,
     /// Each slot's stroke sequence, `S × T × 3` values, when any slot uses a sketch.
     pub sketches: Option<Vec<f32>>,
-    /// The target masks, `S × H × W` values in `[0, 1]`.
+    /// The target masks, `S × C × H × W` values in `[0, 1]` (the pattern crate's channels).
     pub masks: Vec<f32>,
     /// The target rotations (unit quaternions `[x, y, z, w]`), `S × 4` values.
     pub rotations: Vec<f32>,
@@ -68,8 +68,8 @@ pub struct Batch {
     pub prompts: PromptBatch,
     /// 1 where the slot's panel is in the target pattern, `[B, S]`.
     pub presence: Tensor<2>,
-    /// The target masks `[B, S, H, W]`.
-    pub masks: Tensor<4>,
+    /// The target masks `[B, S, C, H, W]`.
+    pub masks: Tensor<5>,
     /// The target rotations `[B, S, 4]`.
     pub rotations: Tensor<3>,
     /// The target translations `[B, S, 3]`.
@@ -131,7 +131,11 @@ impl Batch {
             patches: PatchTensors::new(&patches, config.points, device),
             prompts,
             presence: upload(collect(|e| flags(&e.presence).collect()), [b, s], device),
-            masks: upload(collect(|e| e.masks.clone()), [b, s, side, side], device),
+            masks: upload(
+                collect(|e| e.masks.clone()),
+                [b, s, config.mask_channels, side, side],
+                device,
+            ),
             rotations: upload(collect(|e| e.rotations.clone()), [b, s, 4], device),
             translations: upload(collect(|e| e.translations.clone()), [b, s, 3], device),
             outlines: outline_targets(examples, config.max_edges, device),
@@ -200,7 +204,7 @@ mod tests {
             batch.prompts.text.dims(),
             [3, SLOT_COUNT, TEXT_EMBEDDING_DIM]
         );
-        assert_eq!(batch.masks.dims(), [3, SLOT_COUNT, 16, 16]);
+        assert_eq!(batch.masks.dims(), [3, SLOT_COUNT, 2, 16, 16]);
         assert_eq!(batch.rotations.dims(), [3, SLOT_COUNT, 4]);
         assert_eq!(batch.patches.patch_count, 16);
         let outlines = batch.outlines.expect("synthetic examples have outlines");

@@ -29,23 +29,21 @@ pub fn confidence_loss(logits: Tensor<2>, presence: Tensor<2>) -> Tensor<1> {
     binary_cross_entropy_with_logits(logits, presence).mean()
 }
 
-/// Per-pixel BCE plus the dice loss of the mask logits `[B, S, H, W]` against the target masks,
-/// over the present slots (`presence` `[B, S]`).
-pub fn mask_loss(logits: Tensor<4>, targets: Tensor<4>, presence: Tensor<2>) -> Tensor<1> {
-    let [batch, slots, height, width] = logits.dims();
-    let pixels = (height * width) as f32;
-    let bce = binary_cross_entropy_with_logits(logits.clone(), targets.clone())
-        .sum_dim(3)
-        .sum_dim(2)
-        .reshape([batch, slots])
-        / pixels;
-    let probabilities = sigmoid(logits);
-    let overlap = (probabilities.clone() * targets.clone())
-        .sum_dim(3)
-        .sum_dim(2);
-    let total = probabilities.sum_dim(3).sum_dim(2) + targets.sum_dim(3).sum_dim(2);
+/// Per-pixel BCE over every channel plus the dice loss of the first (fill) channel, of the mask
+/// logits `[B, S, C, H, W]` against the target masks, over the present slots (`presence`
+/// `[B, S]`).
+pub fn mask_loss(logits: Tensor<5>, targets: Tensor<5>, presence: Tensor<2>) -> Tensor<1> {
+    let [batch, slots, channels, height, width] = logits.dims();
+    let per_slot = |t: Tensor<5>| t.reshape([batch, slots, channels * height * width]);
+    let bce = binary_cross_entropy_with_logits(per_slot(logits.clone()), per_slot(targets.clone()))
+        .mean_dim(2)
+        .squeeze_dim::<2>(2);
+    let fill = |t: Tensor<5>| t.narrow(2, 0, 1).reshape([batch, slots, height * width]);
+    let (probabilities, targets) = (sigmoid(fill(logits)), fill(targets));
+    let overlap = (probabilities.clone() * targets.clone()).sum_dim(2);
+    let total = probabilities.sum_dim(2) + targets.sum_dim(2);
     let dice = ((overlap * 2.0 + 1.0) / (total + 1.0)).neg() + 1.0;
-    masked_mean(bce + dice.reshape([batch, slots]), presence)
+    masked_mean(bce + dice.squeeze_dim::<2>(2), presence)
 }
 
 /// MSE of the predicted placement against target quaternions `[B, S, 4]` (either sign) and
@@ -128,10 +126,10 @@ mod tests {
 
     #[test]
     fn absent_slots_do_not_count_in_the_mask_loss() {
-        let target = tensor(vec![1.0; 8], [1, 2, 2, 2]);
+        let target = tensor(vec![1.0; 8], [1, 2, 1, 2, 2]);
         let good = tensor(
             vec![10.0, 10.0, 10.0, 10.0, -10.0, -10.0, -10.0, -10.0],
-            [1, 2, 2, 2],
+            [1, 2, 1, 2, 2],
         );
         let only_first = value(mask_loss(
             good.clone(),

@@ -1,5 +1,6 @@
 //! The mask head: a linear layer to a small feature map, then transposed convolutions doubling
-//! it up to the panel mask frame (`mask_size` × `mask_size` logits per slot).
+//! it up to the panel mask frame: `outputs` channels of `mask_size` × `mask_size` logits per
+//! slot (the pattern crate's masks have two: fill, then corners).
 
 use burn::config::Config;
 use burn::module::Module;
@@ -15,10 +16,13 @@ const SEED_SIDE: usize = 8;
 pub struct MaskHeadConfig {
     /// Width of the slot features (D).
     pub d_model: usize,
-    /// Side of the square mask frame; `8 × 2^n` with `n ≥ 1`. The pattern crate's mask frame has
-    /// no shared constant yet, so this is a setting, 64 by default.
-    #[config(default = 64)]
+    /// Side of the square mask frame; `8 × 2^n` with `n ≥ 1` (the pattern crate's canonical
+    /// frame, `pattern::mask::MASK_SIZE`, is 128).
+    #[config(default = 128)]
     pub mask_size: usize,
+    /// Channels of the mask (`pattern::mask::MASK_CHANNELS`: fill, then corners).
+    #[config(default = 2)]
+    pub outputs: usize,
     /// Channels of the seed feature map; each up-convolution halves them (down to 8).
     #[config(default = 32)]
     pub channels: usize,
@@ -46,7 +50,7 @@ impl MaskHeadConfig {
         let mut width = self.channels;
         for step in 0..doublings {
             let next = if step + 1 == doublings {
-                1
+                self.outputs
             } else {
                 (width / 2).max(8)
             };
@@ -69,8 +73,8 @@ impl MaskHeadConfig {
 }
 
 impl MaskHead {
-    /// Mask logits `[B, S, H, W]` of slot features `[B, S, D]`.
-    pub fn forward(&self, slots: Tensor<3>) -> Tensor<4> {
+    /// Mask logits `[B, S, C, H, W]` of slot features `[B, S, D]`.
+    pub fn forward(&self, slots: Tensor<3>) -> Tensor<5> {
         let [batch, count, _] = slots.dims();
         let mut map =
             self.seed
@@ -79,8 +83,8 @@ impl MaskHead {
         for conv in &self.upsampling {
             map = conv.forward(self.activation.forward(map));
         }
-        let [_, _, height, width] = map.dims();
-        map.reshape([batch, count, height, width])
+        let [_, channels, height, width] = map.dims();
+        map.reshape([batch, count, channels, height, width])
     }
 }
 
@@ -97,7 +101,7 @@ mod tests {
                 .with_channels(16)
                 .init(&device);
             let masks = head.forward(Tensor::zeros([2, 3, 8], &device));
-            assert_eq!(masks.dims(), [2, 3, size, size]);
+            assert_eq!(masks.dims(), [2, 3, 2, size, size]);
         }
     }
 

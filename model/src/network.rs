@@ -57,12 +57,15 @@ pub struct PersonalTailorConfig {
     /// Width of the sketch latent code.
     #[config(default = 64)]
     pub sketch_latent: usize,
-    /// Side of the square panel masks.
-    #[config(default = 64)]
+    /// Side of the square panel masks (the pattern crate's canonical frame is 128).
+    #[config(default = 128)]
     pub mask_size: usize,
+    /// Channels of each mask (the pattern crate's: fill, then corners).
+    #[config(default = 2)]
+    pub mask_channels: usize,
     /// Channels of the mask head's seed feature map.
     #[config(default = 32)]
-    pub mask_channels: usize,
+    pub mask_seed_channels: usize,
     /// Edges per panel loop of the outline head and the stitch graph (padded).
     #[config(default = 14)]
     pub max_edges: usize,
@@ -111,14 +114,14 @@ pub struct SlotPredictions {
     pub confidence_logits: Tensor<2>,
     /// Rotations and translations.
     pub placement: Placement,
-    /// Mask logits `[B, S, H, W]`.
-    pub mask_logits: Tensor<4>,
+    /// Mask logits `[B, S, C, H, W]`.
+    pub mask_logits: Tensor<5>,
     /// Edge loops, when the network has the outline head.
     pub outline: Option<Outline>,
 }
 
 impl PersonalTailorConfig {
-    /// A small network for tests: D = 32, 256 points in 16 patches of 8, 16 × 16 masks.
+    /// A small network for tests: D = 32, 256 points in 16 patches of 8, 2 × 16 × 16 masks.
     pub fn tiny() -> Self {
         Self::new()
             .with_d_model(32)
@@ -133,7 +136,7 @@ impl PersonalTailorConfig {
             .with_sketch_hidden(16)
             .with_sketch_latent(16)
             .with_mask_size(16)
-            .with_mask_channels(16)
+            .with_mask_seed_channels(16)
             .with_max_edges(4)
             .with_stitch_hidden(16)
             .with_stitch_rounds(1)
@@ -167,7 +170,8 @@ impl PersonalTailorConfig {
             placement: PlacementHeadConfig::new(d).init(device),
             mask: MaskHeadConfig::new(d)
                 .with_mask_size(self.mask_size)
-                .with_channels(self.mask_channels)
+                .with_outputs(self.mask_channels)
+                .with_channels(self.mask_seed_channels)
                 .init(device),
             outline: self.outline_head.then(|| {
                 OutlineHeadConfig::new(d)
@@ -266,7 +270,7 @@ mod tests {
         let out = network.decode(&scene, features, prompts.active.clone());
         assert_eq!(out.confidence_logits.dims(), [1, SLOT_COUNT]);
         assert_eq!(out.placement.rotation.dims(), [1, SLOT_COUNT, 4]);
-        assert_eq!(out.mask_logits.dims(), [1, SLOT_COUNT, 16, 16]);
+        assert_eq!(out.mask_logits.dims(), [1, SLOT_COUNT, 2, 16, 16]);
         let outline = out.outline.expect("tiny network has an outline head");
         assert_eq!(outline.edges.dims(), [1, SLOT_COUNT, 4, 4]);
     }

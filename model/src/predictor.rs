@@ -92,7 +92,9 @@ pub struct Prediction {
     pub translations: Vec<[f32; 3]>,
     /// Side of the square masks.
     pub mask_size: usize,
-    /// Mask probabilities, `S × H × W` values.
+    /// Channels per mask (fill, then corners).
+    pub mask_channels: usize,
+    /// Mask probabilities, `S × C × H × W` values.
     pub masks: Vec<f32>,
     /// The learned outlines, when the network has the outline head.
     pub outlines: Option<PredictedOutlines>,
@@ -237,7 +239,7 @@ impl Predictor {
         let confidences = read(confidence.clone().flatten(0, 1)).await?;
         let rotations = read(slots.placement.rotation.clone().flatten(0, 2)).await?;
         let translations = read(slots.placement.translation.clone().flatten(0, 2)).await?;
-        let masks = read(sigmoid(slots.mask_logits).flatten(0, 3)).await?;
+        let masks = read(sigmoid(slots.mask_logits).flatten(0, 4)).await?;
         let n = &scan.normalization;
         let mut prediction = Prediction {
             confidences,
@@ -250,6 +252,7 @@ impl Predictor {
                 .map(|t| n.point_to_scan([t[0], t[1], t[2]]))
                 .collect(),
             mask_size: self.config.mask_size,
+            mask_channels: self.config.mask_channels,
             masks,
             outlines: None,
             stitches: Vec::new(),
@@ -313,7 +316,7 @@ mod tests {
         let prediction = block_on(predictor.decode(&scan, &Prompt::all_text())).unwrap();
         assert_eq!(prediction.confidences.len(), SLOT_COUNT);
         assert_eq!(prediction.rotations.len(), SLOT_COUNT);
-        assert_eq!(prediction.masks.len(), SLOT_COUNT * 16 * 16);
+        assert_eq!(prediction.masks.len(), SLOT_COUNT * 2 * 16 * 16);
         let outlines = prediction
             .outlines
             .expect("tiny network has an outline head");

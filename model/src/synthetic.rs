@@ -79,24 +79,15 @@ fn synthetic_example(
             [0, 1, 2].map(|axis| centre[axis] + shift[axis] + 0.15 * random.signed())
         })
         .collect();
-    let side = config.mask_size;
-    let mut masks = vec![0.0; SLOT_COUNT * side * side];
+    let plane = config.mask_channels * config.mask_size * config.mask_size;
+    let mut masks = vec![0.0; SLOT_COUNT * plane];
     let mut rotations = vec![0.0; SLOT_COUNT * 4];
     let mut translations = vec![0.0; SLOT_COUNT * 3];
     let mut sketches = vec![0.0; SLOT_COUNT * SKETCH_STEPS * STROKE_STEP];
     for &slot in slots {
         let (width, height) = panel_size(slot);
-        for row in 0..side {
-            for column in 0..side {
-                let (x, y) = (
-                    (column as f32 + 0.5) / side as f32,
-                    (row as f32 + 0.5) / side as f32,
-                );
-                if (x - 0.5).abs() < width / 2.0 && (y - 0.5).abs() < height / 2.0 {
-                    masks[(slot * side + row) * side + column] = 1.0;
-                }
-            }
-        }
+        let mask = rectangle_mask(width, height, config.mask_size, config.mask_channels);
+        masks[slot * plane..(slot + 1) * plane].copy_from_slice(&mask);
         let angle = slot as f32 * std::f32::consts::TAU / SLOT_COUNT as f32;
         rotations[slot * 4..slot * 4 + 4].copy_from_slice(&[
             0.0,
@@ -128,6 +119,35 @@ fn synthetic_example(
         translations,
         outline: Some(rectangle_outlines(slots, config.max_edges)),
     }
+}
+
+/// A centred `width × height` rectangle (fractions of the frame) as the pattern crate's mask
+/// channels: the fill, then (when there are two channels) unit Gaussian blobs of one pixel's
+/// standard deviation at the corners.
+fn rectangle_mask(width: f32, height: f32, side: usize, channels: usize) -> Vec<f32> {
+    let mut mask = vec![0.0; channels * side * side];
+    let corners = [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0)].map(|(sx, sy)| {
+        (
+            (0.5 + sx * width / 2.0) * side as f32,
+            (0.5 + sy * height / 2.0) * side as f32,
+        )
+    });
+    for row in 0..side {
+        for column in 0..side {
+            let (x, y) = (column as f32 + 0.5, row as f32 + 0.5);
+            let inside = (x / side as f32 - 0.5).abs() < width / 2.0
+                && (y / side as f32 - 0.5).abs() < height / 2.0;
+            mask[row * side + column] = if inside { 1.0 } else { 0.0 };
+            if channels > 1 {
+                let blob = corners
+                    .iter()
+                    .map(|(cx, cy)| (-((x - cx).powi(2) + (y - cy).powi(2)) / 2.0).exp())
+                    .fold(0.0f32, f32::max);
+                mask[(side + row) * side + column] = blob;
+            }
+        }
+    }
+    mask
 }
 
 /// Four-edge rectangles for the given slots, each stitched by its second edge to the fourth
