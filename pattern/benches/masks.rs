@@ -1,8 +1,13 @@
 //! Rasterize and vectorize time per panel, over every panel of a sample of each garment type.
+//!
+//! Each iteration handles the next panel of the set in turn, so the times criterion prints
+//! are per panel, averaged over the mix of garment types.
+
+use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pattern::Panel;
-use pattern::mask::{rasterize, vectorize};
+use pattern::mask::{MASK_SIZE, rasterize, vectorize};
 use pattern::sampling::sample;
 use pattern::templates::{GARMENT_TYPES, template};
 
@@ -19,30 +24,26 @@ fn panels() -> Vec<Panel> {
 fn masks(c: &mut Criterion) {
     let panels = panels();
     let masks: Vec<_> = panels.iter().map(rasterize).collect();
-    let per_panel = panels.len() as u64;
+    println!(
+        "{} panels of {} garment types, {MASK_SIZE}×{MASK_SIZE} two-channel masks; times are per panel",
+        panels.len(),
+        GARMENT_TYPES.len()
+    );
     let mut group = c.benchmark_group("masks");
-    group.throughput(criterion::Throughput::Elements(per_panel));
+    let mut next = 0;
     group.bench_function("rasterize", |b| {
         b.iter(|| {
-            panels
-                .iter()
-                .map(rasterize)
-                .map(|m| m.count())
-                .sum::<usize>()
+            next = (next + 1) % panels.len();
+            rasterize(black_box(&panels[next]))
         })
     });
     group.bench_function("vectorize", |b| {
         b.iter(|| {
-            masks
-                .iter()
-                .map(|m| vectorize(m).expect("a panel").edges.len())
-                .sum::<usize>()
+            next = (next + 1) % masks.len();
+            vectorize(black_box(&masks[next])).expect("a panel")
         })
     });
     group.finish();
-    println!(
-        "{per_panel} panels per iteration: divide the times above by {per_panel} for one panel"
-    );
 }
 
 criterion_group!(benches, masks);

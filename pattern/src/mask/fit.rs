@@ -177,10 +177,12 @@ fn solve(mut rows: Vec<Vec<f64>>) -> Option<Vec<f64>> {
             return None;
         }
         rows.swap(col, pivot);
-        for r in col + 1..n {
-            let f = rows[r][col] / rows[col][col];
-            for k in col..=n {
-                rows[r][k] -= f * rows[col][k];
+        let (done, rest) = rows.split_at_mut(col + 1);
+        let pivot_row = &done[col];
+        for row in rest {
+            let f = row[col] / pivot_row[col];
+            for (v, p) in row.iter_mut().zip(pivot_row).skip(col) {
+                *v -= f * p;
             }
         }
     }
