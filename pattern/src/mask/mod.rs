@@ -22,6 +22,16 @@
 //!
 //! Both channels are what the network regresses per panel slot (with binary cross-entropy);
 //! [`Mask::to_channels`] and [`Mask::from_channels`] give the `2 × H × W` layout.
+//!
+//! # The round trip
+//!
+//! [`vectorize`] takes the vertices from the corner channel ([`find_corners`]), orders them
+//! along the fill's outline ([`trace_outer_contour`]) and fits each edge. On 2,200 sampled
+//! panels (20 seeds of each of the 19 garment types; `examples/mask_round_trip.rs`) the mean
+//! Panel L2 is 0.04 cm and 99.7% of panels keep their edge count at 128 px of 1.32 cm, so
+//! [`MASK_SIZE`] stays 128. What it cannot recover: two vertices under about 2 px apart merge
+//! into one peak, and a vertex within a fifth of a pixel of another part of the outline may be
+//! ordered along the wrong part.
 
 mod contour;
 mod corners;
@@ -30,7 +40,7 @@ mod rasterize;
 mod vectorize;
 
 pub use contour::trace_outer_contour;
-pub use corners::find_corners;
+pub use corners::{CORNER_THRESHOLD, find_corners};
 pub use rasterize::{rasterize, rasterize_in};
 pub use vectorize::{VectorizeError, vectorize};
 
