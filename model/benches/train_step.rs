@@ -36,11 +36,12 @@ fn main() {
         .with_decoder_layers(layers)
         .with_mask_size(setting("MASK", 64));
     println!(
-        "N={} g={} k={} D={} layers={layers}+{layers} batch={batch_size} mask={}x{0} edges={}",
+        "N={} g={} k={} D={} layers={layers}+{layers} batch={batch_size} mask={}x{} edges={}",
         config.points,
         config.patch_count,
         config.patch_size,
         config.d_model,
+        config.mask_size,
         config.mask_size,
         config.max_edges
     );

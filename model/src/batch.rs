@@ -1,7 +1,7 @@
 //! A training batch: CPU examples (what a data loader from the drape dataset produces) and
 //! their upload into device tensors.
 
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Device, Int, Tensor, TensorData};
 
 use crate::SLOT_COUNT;
 use crate::network::PersonalTailorConfig;
@@ -25,7 +25,8 @@ pub struct TrainingExample {
     pub use_sketch: Vec<bool>,
     /// Each slot's stroke sequence, `S × T × 3` values, when any slot uses a sketch.
     pub sketches: Option<Vec<f32>>,
-    /// The target masks, `S × C × H × W` values in `[0, 1]` (the pattern crate's channels).
+    /// The target masks of the present slots, in slot order, `C × H × W` values in `[0, 1]`
+    /// each (the pattern crate's channels).
     pub masks: Vec<f32>,
     /// The target rotations (unit quaternions `[x, y, z, w]`), `S × 4` values.
     pub rotations: Vec<f32>,
@@ -57,6 +58,15 @@ pub struct OutlineTargets {
     pub stitches: Tensor<3>,
 }
 
+/// The target masks of a batch's present panels.
+#[derive(Clone, Debug)]
+pub struct MaskTargets {
+    /// The flat index `b × S + slot` of each present panel, `[P]`.
+    pub rows: Tensor<1, Int>,
+    /// Their masks `[P, C, H, W]`.
+    pub masks: Tensor<4>,
+}
+
 /// A batch of examples as device tensors.
 #[derive(Clone, Debug)]
 pub struct Batch {
@@ -68,8 +78,8 @@ pub struct Batch {
     pub prompts: PromptBatch,
     /// 1 where the slot's panel is in the target pattern, `[B, S]`.
     pub presence: Tensor<2>,
-    /// The target masks `[B, S, C, H, W]`.
-    pub masks: Tensor<5>,
+    /// The target masks of the present panels; `None` when no slot of the batch is present.
+    pub masks: Option<MaskTargets>,
     /// The target rotations `[B, S, 4]`.
     pub rotations: Tensor<3>,
     /// The target translations `[B, S, 3]`.
@@ -131,11 +141,7 @@ impl Batch {
             patches: PatchTensors::new(&patches, config.points, device),
             prompts,
             presence: upload(collect(|e| flags(&e.presence).collect()), [b, s], device),
-            masks: upload(
-                collect(|e| e.masks.clone()),
-                [b, s, config.mask_channels, side, side],
-                device,
-            ),
+            masks: mask_targets(examples, config.mask_channels, side, device),
             rotations: upload(collect(|e| e.rotations.clone()), [b, s, 4], device),
             translations: upload(collect(|e| e.translations.clone()), [b, s, 3], device),
             outlines: outline_targets(examples, config.max_edges, device),
@@ -151,6 +157,35 @@ impl Batch {
             translation: self.translations.clone(),
         })
     }
+}
+
+fn mask_targets(
+    examples: &[TrainingExample],
+    channels: usize,
+    side: usize,
+    device: &Device,
+) -> Option<MaskTargets> {
+    let rows: Vec<i64> = examples
+        .iter()
+        .enumerate()
+        .flat_map(|(item, e)| {
+            (0..SLOT_COUNT)
+                .filter(|&slot| e.presence[slot])
+                .map(move |slot| (item * SLOT_COUNT + slot) as i64)
+        })
+        .collect();
+    let count = rows.len();
+    (count > 0).then(|| MaskTargets {
+        rows: Tensor::from_data(TensorData::new(rows, [count]), device),
+        masks: upload(
+            examples
+                .iter()
+                .flat_map(|e| e.masks.iter().copied())
+                .collect(),
+            [count, channels, side, side],
+            device,
+        ),
+    })
 }
 
 fn outline_targets(
@@ -204,7 +239,16 @@ mod tests {
             batch.prompts.text.dims(),
             [3, SLOT_COUNT, TEXT_EMBEDDING_DIM]
         );
-        assert_eq!(batch.masks.dims(), [3, SLOT_COUNT, 2, 16, 16]);
+        let present: usize = examples
+            .iter()
+            .map(|e| e.presence.iter().filter(|p| **p).count())
+            .sum();
+        let masks = batch
+            .masks
+            .as_ref()
+            .expect("synthetic garments have panels");
+        assert_eq!(masks.masks.dims(), [present, 2, 16, 16]);
+        assert_eq!(masks.rows.dims(), [present]);
         assert_eq!(batch.rotations.dims(), [3, SLOT_COUNT, 4]);
         assert_eq!(batch.patches.patch_count, 16);
         let outlines = batch.outlines.expect("synthetic examples have outlines");

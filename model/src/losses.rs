@@ -30,20 +30,18 @@ pub fn confidence_loss(logits: Tensor<2>, presence: Tensor<2>) -> Tensor<1> {
 }
 
 /// Per-pixel BCE over every channel plus the dice loss of the first (fill) channel, of the mask
-/// logits `[B, S, C, H, W]` against the target masks, over the present slots (`presence`
-/// `[B, S]`).
-pub fn mask_loss(logits: Tensor<5>, targets: Tensor<5>, presence: Tensor<2>) -> Tensor<1> {
-    let [batch, slots, channels, height, width] = logits.dims();
-    let per_slot = |t: Tensor<5>| t.reshape([batch, slots, channels * height * width]);
+/// logits `[P, C, H, W]` of present panels against their target masks, averaged over panels.
+pub fn mask_loss(logits: Tensor<4>, targets: Tensor<4>) -> Tensor<1> {
+    let [panels, channels, height, width] = logits.dims();
+    let per_slot = |t: Tensor<4>| t.reshape([panels, channels * height * width]);
     let bce = binary_cross_entropy_with_logits(per_slot(logits.clone()), per_slot(targets.clone()))
-        .mean_dim(2)
-        .squeeze_dim::<2>(2);
-    let fill = |t: Tensor<5>| t.narrow(2, 0, 1).reshape([batch, slots, height * width]);
+        .mean_dim(1);
+    let fill = |t: Tensor<4>| t.narrow(1, 0, 1).reshape([panels, height * width]);
     let (probabilities, targets) = (sigmoid(fill(logits)), fill(targets));
-    let overlap = (probabilities.clone() * targets.clone()).sum_dim(2);
-    let total = probabilities.sum_dim(2) + targets.sum_dim(2);
+    let overlap = (probabilities.clone() * targets.clone()).sum_dim(1);
+    let total = probabilities.sum_dim(1) + targets.sum_dim(1);
     let dice = ((overlap * 2.0 + 1.0) / (total + 1.0)).neg() + 1.0;
-    masked_mean(bce + dice.squeeze_dim::<2>(2), presence)
+    (bce + dice).mean()
 }
 
 /// MSE of the predicted placement against target quaternions `[B, S, 4]` (either sign) and
@@ -125,20 +123,12 @@ mod tests {
     }
 
     #[test]
-    fn absent_slots_do_not_count_in_the_mask_loss() {
-        let target = tensor(vec![1.0; 8], [1, 2, 1, 2, 2]);
-        let good = tensor(
-            vec![10.0, 10.0, 10.0, 10.0, -10.0, -10.0, -10.0, -10.0],
-            [1, 2, 1, 2, 2],
-        );
-        let only_first = value(mask_loss(
-            good.clone(),
-            target.clone(),
-            tensor(vec![1.0, 0.0], [1, 2]),
-        ));
-        let both = value(mask_loss(good, target, tensor(vec![1.0, 1.0], [1, 2])));
-        assert!(only_first < 1e-3, "{only_first}");
-        assert!(both > 1.0);
+    fn mask_loss_is_low_for_right_masks_only() {
+        let target = tensor(vec![1.0, 1.0, 0.0, 0.0], [1, 1, 2, 2]);
+        let right = tensor(vec![10.0, 10.0, -10.0, -10.0], [1, 1, 2, 2]);
+        let wrong = tensor(vec![-10.0, -10.0, 10.0, 10.0], [1, 1, 2, 2]);
+        assert!(value(mask_loss(right, target.clone())) < 1e-3);
+        assert!(value(mask_loss(wrong, target)) > 1.0);
     }
 
     #[test]

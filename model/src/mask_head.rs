@@ -75,16 +75,24 @@ impl MaskHeadConfig {
 impl MaskHead {
     /// Mask logits `[B, S, C, H, W]` of slot features `[B, S, D]`.
     pub fn forward(&self, slots: Tensor<3>) -> Tensor<5> {
-        let [batch, count, _] = slots.dims();
-        let mut map =
-            self.seed
-                .forward(slots)
-                .reshape([batch * count, self.channels, SEED_SIDE, SEED_SIDE]);
+        let [batch, count, d_model] = slots.dims();
+        let map = self.forward_rows(slots.reshape([batch * count, d_model]));
+        let [_, channels, height, width] = map.dims();
+        map.reshape([batch, count, channels, height, width])
+    }
+
+    /// Mask logits `[P, C, H, W]` of individual slot features `[P, D]` (training decodes only
+    /// the masks of present panels).
+    pub fn forward_rows(&self, rows: Tensor<2>) -> Tensor<4> {
+        let [count, _] = rows.dims();
+        let mut map = self
+            .seed
+            .forward(rows)
+            .reshape([count, self.channels, SEED_SIDE, SEED_SIDE]);
         for conv in &self.upsampling {
             map = conv.forward(self.activation.forward(map));
         }
-        let [_, channels, height, width] = map.dims();
-        map.reshape([batch, count, channels, height, width])
+        map
     }
 }
 

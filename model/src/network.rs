@@ -114,8 +114,9 @@ pub struct SlotPredictions {
     pub confidence_logits: Tensor<2>,
     /// Rotations and translations.
     pub placement: Placement,
-    /// Mask logits `[B, S, C, H, W]`.
-    pub mask_logits: Tensor<5>,
+    /// The decoded slot features `[B, S, D]`, from which [`PersonalTailor::masks`] decodes the
+    /// masks (separately, so that training decodes only the present panels' masks).
+    pub features: Tensor<3>,
     /// Edge loops, when the network has the outline head.
     pub outline: Option<Outline>,
 }
@@ -225,9 +226,22 @@ impl PersonalTailor {
         SlotPredictions {
             confidence_logits: self.confidence.forward(slots.clone()),
             placement: self.placement.forward(slots.clone()),
-            mask_logits: self.mask.forward(slots.clone()),
-            outline: self.outline.as_ref().map(|head| head.forward(slots)),
+            outline: self
+                .outline
+                .as_ref()
+                .map(|head| head.forward(slots.clone())),
+            features: slots,
         }
+    }
+
+    /// Mask logits `[B, S, C, H, W]` of decoded slot features `[B, S, D]`.
+    pub fn masks(&self, features: Tensor<3>) -> Tensor<5> {
+        self.mask.forward(features)
+    }
+
+    /// Mask logits `[P, C, H, W]` of individual decoded slot features `[P, D]`.
+    pub fn masks_of_rows(&self, rows: Tensor<2>) -> Tensor<4> {
+        self.mask.forward_rows(rows)
     }
 
     /// Stitch logits `[B, S·E, S·E]` between the given panels' edges.
@@ -270,7 +284,10 @@ mod tests {
         let out = network.decode(&scene, features, prompts.active.clone());
         assert_eq!(out.confidence_logits.dims(), [1, SLOT_COUNT]);
         assert_eq!(out.placement.rotation.dims(), [1, SLOT_COUNT, 4]);
-        assert_eq!(out.mask_logits.dims(), [1, SLOT_COUNT, 2, 16, 16]);
+        assert_eq!(
+            network.masks(out.features.clone()).dims(),
+            [1, SLOT_COUNT, 2, 16, 16]
+        );
         let outline = out.outline.expect("tiny network has an outline head");
         assert_eq!(outline.edges.dims(), [1, SLOT_COUNT, 4, 4]);
     }

@@ -239,7 +239,7 @@ impl Predictor {
         let confidences = read(confidence.clone().flatten(0, 1)).await?;
         let rotations = read(slots.placement.rotation.clone().flatten(0, 2)).await?;
         let translations = read(slots.placement.translation.clone().flatten(0, 2)).await?;
-        let masks = read(sigmoid(slots.mask_logits).flatten(0, 4)).await?;
+        let masks = read(sigmoid(self.model.masks(slots.features)).flatten(0, 4)).await?;
         let n = &scan.normalization;
         let mut prediction = Prediction {
             confidences,

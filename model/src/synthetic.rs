@@ -79,15 +79,14 @@ fn synthetic_example(
             [0, 1, 2].map(|axis| centre[axis] + shift[axis] + 0.15 * random.signed())
         })
         .collect();
-    let plane = config.mask_channels * config.mask_size * config.mask_size;
-    let mut masks = vec![0.0; SLOT_COUNT * plane];
+    let mut masks = Vec::new();
     let mut rotations = vec![0.0; SLOT_COUNT * 4];
     let mut translations = vec![0.0; SLOT_COUNT * 3];
     let mut sketches = vec![0.0; SLOT_COUNT * SKETCH_STEPS * STROKE_STEP];
     for &slot in slots {
         let (width, height) = panel_size(slot);
         let mask = rectangle_mask(width, height, config.mask_size, config.mask_channels);
-        masks[slot * plane..(slot + 1) * plane].copy_from_slice(&mask);
+        masks.extend(mask);
         let angle = slot as f32 * std::f32::consts::TAU / SLOT_COUNT as f32;
         rotations[slot * 4..slot * 4 + 4].copy_from_slice(&[
             0.0,

@@ -52,8 +52,8 @@ pub struct LossTerms {
     pub total: Tensor<1>,
     /// Confidence BCE.
     pub confidence: Tensor<1>,
-    /// Mask BCE + dice.
-    pub mask: Tensor<1>,
+    /// Mask BCE + dice, when the batch has present panels.
+    pub mask: Option<Tensor<1>>,
     /// Placement MSE.
     pub placement: Tensor<1>,
     /// Association W_D.
@@ -71,7 +71,7 @@ pub struct LossReport {
     pub total: f32,
     /// Confidence BCE.
     pub confidence: f32,
-    /// Mask BCE + dice.
+    /// Mask BCE + dice (0 when absent).
     pub mask: f32,
     /// Placement MSE.
     pub placement: f32,
@@ -90,7 +90,7 @@ impl LossTerms {
         LossReport {
             total: read(&self.total),
             confidence: read(&self.confidence),
-            mask: read(&self.mask),
+            mask: self.mask.as_ref().map_or(0.0, read),
             placement: read(&self.placement),
             association: read(&self.association),
             outline: self.outline.as_ref().map_or(0.0, read),
@@ -114,11 +114,12 @@ pub fn compute_losses(
     let slots = model.decode(&scene, features, active);
     let presence = batch.presence.clone();
     let confidence = confidence_loss(slots.confidence_logits.clone(), presence.clone());
-    let mask = mask_loss(
-        slots.mask_logits.clone(),
-        batch.masks.clone(),
-        presence.clone(),
-    );
+    let mask = batch.masks.as_ref().map(|targets| {
+        let [b, s, d] = slots.features.dims();
+        let rows = slots.features.clone().reshape([b * s, d]);
+        let present = rows.select(0, targets.rows.clone());
+        mask_loss(model.masks_of_rows(present), targets.masks.clone())
+    });
     let placement = placement_loss(
         &slots.placement,
         batch.rotations.clone(),
@@ -151,9 +152,11 @@ pub fn compute_losses(
             )
         });
     let mut total = confidence.clone() * weights.confidence
-        + mask.clone() * weights.mask
         + placement.clone() * weights.placement
         + association.clone() * weights.association;
+    if let Some(mask) = &mask {
+        total = total + mask.clone() * weights.mask;
+    }
     if let Some(outline) = &outline {
         total = total + outline.clone() * weights.outline;
     }
