@@ -259,7 +259,49 @@ impl PersonalTailor {
 mod tests {
     use super::*;
     use crate::patches::PatchIndices;
-    use burn::tensor::TensorData;
+    use burn::tensor::{Distribution, TensorData};
+
+    #[test]
+    fn an_inactive_slot_prompt_changes_nothing() {
+        let device = Device::flex();
+        let config = PersonalTailorConfig::tiny().with_points(64);
+        let network = config.init(&device);
+        let cloud: Vec<f32> = (0..64 * 3).map(|i| (i as f32 * 0.91).cos()).collect();
+        let patches = PatchIndices::compute(&cloud, config.patch_count, config.patch_size);
+        let patches = PatchTensors::new(&[patches], 64, &device);
+        let points = Tensor::from_data(TensorData::new(cloud, [1, 64, 3]), &device);
+        let scene = network.encode(points, &patches);
+        let mut active = vec![1.0; SLOT_COUNT];
+        active[4] = 0.0;
+        let prompts = PromptBatch {
+            active: Tensor::from_data(TensorData::new(active, [1, SLOT_COUNT]), &device),
+            use_sketch: Tensor::zeros([1, SLOT_COUNT], &device),
+            text: Tensor::ones([1, SLOT_COUNT, TEXT_EMBEDDING_DIM], &device),
+            sketches: None,
+        };
+        let mut edited = prompts.clone();
+        let text = Tensor::random(
+            [1, SLOT_COUNT, TEXT_EMBEDDING_DIM],
+            Distribution::Default,
+            &device,
+        );
+        let keep = Tensor::<2>::ones([1, SLOT_COUNT], &device) - edited.active.clone();
+        edited.text = prompts.text.clone() * edited.active.clone().unsqueeze_dim::<3>(2)
+            + text * keep.unsqueeze_dim::<3>(2);
+        let decode = |prompts: &PromptBatch| {
+            let features = network.prompt_features(prompts);
+            network.decode(&scene, features, prompts.active.clone())
+        };
+        let (before, after) = (decode(&prompts), decode(&edited));
+        before
+            .features
+            .into_data()
+            .assert_eq(&after.features.into_data(), true);
+        before
+            .confidence_logits
+            .into_data()
+            .assert_eq(&after.confidence_logits.into_data(), true);
+    }
 
     #[test]
     fn every_slot_gets_every_prediction() {
