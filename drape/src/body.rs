@@ -10,17 +10,44 @@ use crate::vec3::Vec3;
 /// Where (cm) the bodies' feet are put, so that the pelvis sits at the templates' origin.
 pub const BODY_FEET_Y: f32 = -112.0;
 
-/// How the bodies (cm) are scaled along x, y and z towards the body the templates were made for
-/// (FACTS §6: y -112..54): GarmentCode's average body is 172 cm tall and broader than the
-/// templates allow (84 cm waist against the skirts' 80 cm), so it is made 166 cm tall and slimmer.
-pub const BODY_SCALE: [f32; 3] = [0.85, 0.965, 0.85];
+/// How the bodies' height is scaled (after metres to cm): GarmentCode's average body is 172 cm
+/// tall, the templates' body (FACTS §6) 166 cm; 0.95 also puts the shoulders where the
+/// templates' shoulder seams (y = 29.4) leave them a few cm of room.
+pub const BODY_HEIGHT_SCALE: f32 = 0.95;
+
+/// The girth profile: at each height (cm, aligned frame, descending) the factor the body's
+/// horizontal section is scaled by, interpolated linearly between the points. GarmentCode's
+/// average body (bust 100, waist 84, hips 103 cm) is much fuller than the slim body the
+/// templates were drafted for (tee chest 87, dress waist 68, skirt waists 77-81 cm), whose
+/// hips are clearly wider than its waist so that skirts hang on them.
+pub const GIRTH_PROFILE: [(f32, f32); 6] = [
+    (30.0, 0.80),
+    (10.0, 0.76),
+    (-5.0, 0.76),
+    (-20.0, 0.88),
+    (-30.0, 0.90),
+    (-60.0, 0.90),
+];
+
+/// The depth (z, cm) about which horizontal sections are scaled.
+pub const GIRTH_CENTRE_Z: f32 = 1.5;
+
+/// How far (cm) from the midline the shoulder joint starts: beyond it the arms are moved in
+/// with the shoulders but keep their length, and are thinned about their own axis.
+pub const SHOULDER_X: f32 = 17.0;
+
+/// The factor the arms' sections are scaled by about their axis.
+pub const ARM_GIRTH_SCALE: f32 = 0.85;
+
+/// The arms' axis (y, z in cm, aligned frame) in T-pose.
+pub const ARM_AXIS: (f32, f32) = (20.0, -2.0);
 
 /// The SDF node spacing (cm) used for the shipped bodies.
 pub const BODY_SDF_CELL: f32 = 1.0;
 
 /// How far (degrees) each leg is turned outwards about its hip, so that the thighs no longer
 /// touch and inseams can be sewn between them (the templates' body stands with legs apart).
-pub const LEG_SPREAD_DEGREES: f32 = 7.0;
+pub const LEG_SPREAD_DEGREES: f32 = 10.0;
 
 /// The height (cm, after alignment) of the hip pivots the legs turn about.
 pub const HIP_PIVOT_Y: f32 = -30.0;
@@ -74,7 +101,7 @@ impl Body {
         Body { mesh, sdf }
     }
 
-    /// Load a shipped body: metres to cm, scaled by [`BODY_SCALE`], feet at [`BODY_FEET_Y`].
+    /// Load a shipped body fitted to the templates' frame, see [`aligned_mesh`].
     pub fn load(pose: BodyPose) -> Self {
         Body::from_mesh(aligned_mesh(pose), BODY_SDF_CELL)
     }
@@ -91,15 +118,57 @@ impl Body {
     }
 }
 
-/// The shipped body's surface in the templates' frame, without a distance grid.
+/// The shipped body's surface in the templates' frame, without a distance grid: metres to cm,
+/// height scaled by [`BODY_HEIGHT_SCALE`] with the feet at [`BODY_FEET_Y`], sections reshaped
+/// by [`GIRTH_PROFILE`] (arms by [`ARM_GIRTH_SCALE`]), legs spread by [`LEG_SPREAD_DEGREES`].
 pub fn aligned_mesh(pose: BodyPose) -> TriMesh {
     let mut mesh = parse_obj(pose.obj_text()).expect("shipped body OBJ is valid");
-    let [sx, sy, sz] = BODY_SCALE.map(|s| s * 100.0);
     for p in &mut mesh.positions {
-        *p = Vec3::new(p.x * sx, p.y * sy + BODY_FEET_Y, p.z * sz);
+        *p = fit_girth(Vec3::new(
+            p.x * 100.0,
+            p.y * 100.0 * BODY_HEIGHT_SCALE + BODY_FEET_Y,
+            p.z * 100.0,
+        ));
     }
     spread_legs(&mut mesh);
     mesh
+}
+
+/// The girth factor at height `y`, from [`GIRTH_PROFILE`].
+pub fn girth_scale(y: f32) -> f32 {
+    let pts = GIRTH_PROFILE;
+    if y >= pts[0].0 {
+        return pts[0].1;
+    }
+    for w in pts.windows(2) {
+        let ((y0, s0), (y1, s1)) = (w[0], w[1]);
+        if y >= y1 {
+            return s1 + (s0 - s1) * (y - y1) / (y0 - y1);
+        }
+    }
+    pts[pts.len() - 1].1
+}
+
+/// Reshape one point: the torso and legs scaled horizontally by [`girth_scale`]; past the
+/// shoulder joint the arm moved in with the shoulder and thinned about its axis, blended in
+/// over 6 cm.
+fn fit_girth(p: Vec3) -> Vec3 {
+    let s = girth_scale(p.y);
+    let torso = Vec3::new(p.x * s, p.y, GIRTH_CENTRE_Z + (p.z - GIRTH_CENTRE_Z) * s);
+    let reach = p.x.abs() - SHOULDER_X;
+    if reach <= -3.0 || p.y < ARM_AXIS.0 - 15.0 {
+        return torso;
+    }
+    let top = girth_scale(ARM_AXIS.0);
+    let (ay, az) = ARM_AXIS;
+    let arm = Vec3::new(
+        p.x.signum() * (SHOULDER_X * top + reach),
+        ay + (p.y - ay) * ARM_GIRTH_SCALE,
+        az + (p.z - az) * ARM_GIRTH_SCALE,
+    );
+    let t = ((reach + 3.0) / 6.0).clamp(0.0, 1.0);
+    let t = t * t * (3.0 - 2.0 * t);
+    torso + (arm - torso) * t
 }
 
 /// Turn each leg outwards about its hip pivot by [`LEG_SPREAD_DEGREES`], blending in below it.
@@ -129,16 +198,21 @@ mod tests {
         let m = aligned_mesh(BodyPose::TPose);
         assert_eq!(m.positions.len(), 23_752);
         let (lo, hi) = m.bounds();
+        assert!(lo.y > -112.0 && lo.y < -109.0, "feet near -112: {lo:?}");
+        assert!((hi.y - 51.4).abs() < 0.5, "head top at 51.4: {hi:?}");
         assert!(
-            lo.y > -112.0 && lo.y < -110.0,
-            "feet near -112 (legs spread): {lo:?}"
+            (lo.x + 85.5).abs() < 1.0 && (hi.x - 85.5).abs() < 1.0,
+            "arms keep their length: {lo:?} {hi:?}"
         );
-        assert!((hi.y - 54.0).abs() < 0.5, "head top at 54: {hi:?}");
-        assert!(
-            (lo.x + 75.5).abs() < 1.0 && (hi.x - 75.5).abs() < 1.0,
-            "arms reach x = +-75"
-        );
-        assert!(lo.z > -13.0 && hi.z < 15.0);
+        assert!(lo.z > -13.0 && hi.z < 16.0);
+    }
+
+    #[test]
+    fn girth_profile_narrows_the_waist_below_the_hips() {
+        assert_eq!(girth_scale(40.0), GIRTH_PROFILE[0].1);
+        assert_eq!(girth_scale(-100.0), 0.90);
+        assert!((girth_scale(-12.5) - 0.82).abs() < 1e-6, "halfway -5..-20");
+        assert!(girth_scale(-5.0) < girth_scale(-25.0));
     }
 
     #[test]

@@ -22,6 +22,32 @@ impl DistanceConstraint {
 
     /// One XPBD projection with time-scaled compliance `alpha_tilde` (compliance / dt²).
     pub fn project(&self, x: &mut [Vec3], w: &[f32], alpha_tilde: f32) {
+        self.project_asymmetric(x, w, alpha_tilde, alpha_tilde);
+    }
+
+    /// One XPBD projection with one compliance when stretched (`stretch_alpha`) and another when
+    /// compressed (`compress_alpha`): cloth resists stretch far more than compression, which it
+    /// relieves by buckling.
+    pub fn project_asymmetric(
+        &self,
+        x: &mut [Vec3],
+        w: &[f32],
+        stretch_alpha: f32,
+        compress_alpha: f32,
+    ) {
+        self.project_relaxed(x, w, stretch_alpha, compress_alpha, 1.0);
+    }
+
+    /// [`DistanceConstraint::project_asymmetric`] with the stretch correction scaled by
+    /// `relaxation` (successive over-relaxation).
+    pub fn project_relaxed(
+        &self,
+        x: &mut [Vec3],
+        w: &[f32],
+        stretch_alpha: f32,
+        compress_alpha: f32,
+        relaxation: f32,
+    ) {
         let (a, b) = (self.a as usize, self.b as usize);
         let wsum = w[a] + w[b];
         if wsum == 0.0 {
@@ -33,7 +59,12 @@ impl DistanceConstraint {
             return;
         }
         let c = len - self.rest;
-        let dl = c / (wsum + alpha_tilde);
+        let (alpha, scale) = if c > 0.0 {
+            (stretch_alpha, relaxation)
+        } else {
+            (compress_alpha, 1.0)
+        };
+        let dl = scale * c / (wsum + alpha);
         let n = d / len;
         x[a] += n * (dl * w[a]);
         x[b] -= n * (dl * w[b]);
@@ -45,18 +76,28 @@ impl DistanceConstraint {
     }
 }
 
-/// Pulls two boundary particles of stitched edges together, at most `max_step` cm per projection.
+/// Pulls two boundary particles of stitched edges together: a one-sided distance constraint
+/// whose rest length the solver shrinks from the pair's initial gap to zero while sewing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StitchConstraint {
     /// The particle on the first edge.
     pub a: u32,
     /// The matching particle on the second edge.
     pub b: u32,
+    /// The pair's distance when sewing started (cm).
+    pub initial: f32,
 }
 
 impl StitchConstraint {
-    /// Move the pair towards each other by at most `max_step` (cm) in total.
-    pub fn project(&self, x: &mut [Vec3], w: &[f32], max_step: f32) {
+    /// A stitch between `a` and `b` at their current distance in `x`.
+    pub fn new(x: &[Vec3], a: u32, b: u32) -> Self {
+        let initial = (x[a as usize] - x[b as usize]).length();
+        StitchConstraint { a, b, initial }
+    }
+
+    /// One XPBD projection pulling the pair to at most `share` of its initial distance, with
+    /// time-scaled compliance `alpha_tilde`; a pair already closer is left alone.
+    pub fn project(&self, x: &mut [Vec3], w: &[f32], share: f32, alpha_tilde: f32) {
         let (a, b) = (self.a as usize, self.b as usize);
         let wsum = w[a] + w[b];
         if wsum == 0.0 {
@@ -64,13 +105,14 @@ impl StitchConstraint {
         }
         let d = x[b] - x[a];
         let len = d.length();
-        if len < 1e-9 {
+        let c = len - share * self.initial;
+        if len < 1e-9 || c <= 0.0 {
             return;
         }
-        let step = len.min(max_step) / wsum;
+        let dl = c / (wsum + alpha_tilde);
         let n = d / len;
-        x[a] += n * (step * w[a]);
-        x[b] -= n * (step * w[b]);
+        x[a] += n * (dl * w[a]);
+        x[b] -= n * (dl * w[b]);
     }
 
     /// The distance between the pair (cm).
@@ -116,15 +158,40 @@ mod tests {
     }
 
     #[test]
-    fn stitch_moves_at_most_max_step_and_then_closes() {
+    fn compression_is_softer_than_stretch() {
+        let c = DistanceConstraint {
+            a: 0,
+            b: 1,
+            rest: 2.0,
+        };
+        let mut long = vec![Vec3::ZERO, Vec3::new(3.0, 0.0, 0.0)];
+        c.project_asymmetric(&mut long, &[1.0, 1.0], 0.0, 2.0);
+        assert!((c.strain(&long) - 1.0).abs() < 1e-6, "stretch is undone");
+        let mut short = vec![Vec3::ZERO, Vec3::new(1.0, 0.0, 0.0)];
+        c.project_asymmetric(&mut short, &[1.0, 1.0], 0.0, 2.0);
+        assert!(
+            (c.strain(&short) - 0.75).abs() < 1e-6,
+            "half the compression remains"
+        );
+    }
+
+    #[test]
+    fn stitch_closes_to_its_shrinking_target_and_never_pushes() {
         let mut x = vec![Vec3::ZERO, Vec3::new(0.0, 0.0, 10.0)];
-        let s = StitchConstraint { a: 0, b: 1 };
-        s.project(&mut x, &[1.0, 1.0], 1.0);
-        assert!((s.gap(&x) - 9.0).abs() < 1e-6);
-        assert!((x[0].z - 0.5).abs() < 1e-6);
-        for _ in 0..20 {
-            s.project(&mut x, &[1.0, 1.0], 1.0);
-        }
-        assert!(s.gap(&x) < 1e-6);
+        let s = StitchConstraint::new(&x, 0, 1);
+        assert_eq!(s.initial, 10.0);
+        s.project(&mut x, &[1.0, 1.0], 0.6, 0.0);
+        assert!((s.gap(&x) - 6.0).abs() < 1e-5);
+        assert!(
+            (x[0].z - 2.0).abs() < 1e-5,
+            "both ends move by their weights"
+        );
+        s.project(&mut x, &[1.0, 1.0], 0.8, 0.0);
+        assert!(
+            (s.gap(&x) - 6.0).abs() < 1e-5,
+            "a closer pair is left alone"
+        );
+        s.project(&mut x, &[1.0, 1.0], 0.0, 0.0);
+        assert!(s.gap(&x) < 1e-5);
     }
 }

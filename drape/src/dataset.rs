@@ -6,6 +6,8 @@
 //! - `<type>/<index:05>/pattern.json`: the ground-truth pattern (Korosteleva JSON, cm).
 //! - `<type>/<index:05>/points.bin`: the full surface sample, see [`crate::points_file`].
 //! - `<type>/<index:05>/scan.bin`: the scan-imitation subset of it, with noise.
+//! - `<type>/<index:05>/masks.bin`: every panel's mask (fill and corner heatmap) in the
+//!   canonical frame, see [`crate::masks_file`].
 //! - `<type>/<index:05>/meta.json`: written last, so its presence marks the item done: whether
 //!   it was accepted, the seed and attempt used, the panels and their class slots, the quality
 //!   figures and every rejected attempt with its reasons.
@@ -194,6 +196,8 @@ pub fn generate_item(
         fs::write(dir.join("pattern.json"), pattern.to_json())?;
         fs::write(dir.join("points.bin"), encode(&label(full)))?;
         fs::write(dir.join("scan.bin"), encode(&label(seen)))?;
+        let masks = crate::masks_file::pattern_masks(&pattern, &slots);
+        fs::write(dir.join("masks.bin"), crate::masks_file::encode(&masks))?;
         let q = draped.quality;
         let meta = json!({
             "type": garment_type, "index": index, "accepted": true, "seed": seed, "attempt": attempt,
@@ -224,10 +228,12 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
     fs::write(
         cfg.out.join("manifest.json"),
         serde_json::to_string_pretty(&json!({
-            "format_version": 1, "seed": cfg.seed, "per_type": cfg.per_type, "types": cfg.types,
+            "format_version": 2, "seed": cfg.seed, "per_type": cfg.per_type, "types": cfg.types,
             "points": cfg.points, "attempts": cfg.attempts, "body": cfg.pose.name(),
             "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_noise_cm": cfg.scan.noise,
             "point_files": "PTPC v1: magic, u32 version, u32 n, n*3 f32 cm, n u16 panel, n u8 slot",
+            "mask_files": "PTMK v1: magic, u32 version, u32 panels, u32 channels (fill, corners), u32 height, u32 width; per panel u8 slot, u8 0, u16 panel, u16 row0, col0, rows, cols, channels*rows*cols u8 (value*255), 0 outside the crop",
+            "mask_frame": {"size": pattern::mask::MASK_SIZE, "cm_per_pixel": pattern::mask::CM_PER_PIXEL},
         }))?,
     )?;
     let body = Body::shared(cfg.pose);

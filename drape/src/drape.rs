@@ -22,7 +22,7 @@ pub struct DrapeParams {
 impl Default for DrapeParams {
     fn default() -> Self {
         DrapeParams {
-            edge: 2.0,
+            edge: 2.5,
             sim: SimParams::default(),
             limits: QualityLimits::default(),
         }

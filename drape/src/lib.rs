@@ -10,6 +10,7 @@ pub mod dataset;
 pub mod drape;
 pub mod garment;
 pub mod glb;
+pub mod masks_file;
 pub mod mesh;
 pub mod obj;
 pub mod points_file;

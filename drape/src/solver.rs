@@ -1,32 +1,47 @@
-//! An XPBD cloth solver with small substeps: sew the panels together without gravity, then let
-//! the garment settle on the body under gravity, stopping once it is at rest.
+//! A staged XPBD cloth solver with small substeps, as garment simulators do it: first sew with
+//! gravity off and the body colliding, stitches closing gradually (their rest lengths shrink to
+//! zero) while stretch is compliant; then weld the closed seams and let the garment settle under
+//! gravity with stiff stretch, stopping once it is at rest.
 
 use crate::cloth::Cloth;
 use crate::constraints::{DistanceConstraint, StitchConstraint};
 use crate::sdf::SdfGrid;
 use crate::vec3::Vec3;
 
-/// Settings of a simulation; lengths in cm, times in s.
+/// Settings of a simulation; lengths in cm, times in s. Compliances are per substep
+/// (compliance / dt²) for particles of unit inverse mass: 0 is rigid, 1 undoes a third of an
+/// error per pass.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimParams {
     /// The length of one frame.
     pub frame_dt: f32,
-    /// Substeps per frame (one constraint pass each).
+    /// Substeps per drape frame.
     pub substeps: u32,
+    /// Substeps per sewing frame (no gravity to carry, so fewer suffice).
+    pub sew_substeps: u32,
+    /// Constraint passes per substep.
+    pub iterations: u32,
     /// Gravity, applied while draping.
     pub gravity: Vec3,
-    /// Stretch compliance per substep (compliance / dt²; 0 is inextensible).
+    /// Stretch compliance while sewing, so that panels can give where the body is in the way.
+    pub sew_stretch_alpha: f32,
+    /// Stretch compliance while draping.
     pub stretch_alpha: f32,
-    /// Bending compliance per substep (compliance / dt²).
+    /// Compression compliance (both phases): cloth buckles rather than resisting compression.
+    pub compress_alpha: f32,
+    /// Bending compliance.
     pub bend_alpha: f32,
-    /// How fast stitched pairs approach each other while sewing (cm/s).
-    pub sew_speed: f32,
-    /// Sewing stops once every stitched pair is closer than this (cm).
+    /// Stitch compliance while sewing.
+    pub stitch_alpha: f32,
+    /// Frames over which the stitches' rest lengths shrink from their initial gaps to zero.
+    pub close_frames: u32,
+    /// Sewing ends once every stitched pair is closer than this (cm).
     pub sew_tolerance: f32,
     /// The most frames spent sewing.
     pub max_sew_frames: u32,
-    /// Sewing gives up after this many frames without the largest gap shrinking by 2%.
-    pub sew_stall_frames: u32,
+    /// When sewing ends with a stitched pair further apart than this (cm), the garment cannot
+    /// pass the checks and draping is skipped.
+    pub abandon_gap: f32,
     /// The fewest frames spent draping.
     pub min_drape_frames: u32,
     /// The most frames spent draping.
@@ -35,15 +50,31 @@ pub struct SimParams {
     pub rest_speed: f32,
     /// How far outside the body surface the cloth is kept (cm).
     pub collision_offset: f32,
-    /// The share of tangential motion removed on contact with the body while draping (sewing
-    /// is frictionless, so that panels slide round the body to meet).
+    /// The Coulomb friction coefficient between cloth and body while draping (sewing is
+    /// frictionless, so that panels slide round the body to meet).
     pub friction: f32,
     /// Velocity damping while sewing (1/s).
     pub sew_damping: f32,
-    /// Stretch passes per substep.
-    pub stretch_iterations: u32,
     /// Velocity damping while draping (1/s).
     pub drape_damping: f32,
+    /// The fastest a particle may move while draping (cm/s): air drag gives light cloth a low
+    /// terminal velocity, and a slow garment does not wedge itself onto the body.
+    pub max_speed: f32,
+    /// While draping, particles touching the body weigh this share of their inverse mass in the
+    /// cloth constraints (shock propagation): what hangs is pulled up to what the body holds,
+    /// instead of dragging it down, so a skirt stays on the hips.
+    pub contact_weight: f32,
+    /// Draping ramps gravity up linearly over this many frames, so that the garment lowers onto
+    /// the body instead of dropping onto it and wedging itself on stretched.
+    pub gravity_ramp_frames: u32,
+    /// Over-relaxation of stretch corrections (1 is plain Gauss-Seidel; up to about 1.8 speeds
+    /// up convergence of long chains).
+    pub over_relaxation: f32,
+    /// After every drape frame, edges longer than this share of their rest length are shortened
+    /// to it (Provot's strain limiting), so that the iteration-limited solver ends inextensible.
+    pub strain_limit: f32,
+    /// The most strain-limiting sweeps per frame.
+    pub strain_sweeps: u32,
 }
 
 impl Default for SimParams {
@@ -51,21 +82,31 @@ impl Default for SimParams {
         SimParams {
             frame_dt: 1.0 / 50.0,
             substeps: 16,
+            sew_substeps: 8,
+            iterations: 2,
             gravity: Vec3::new(0.0, -981.0, 0.0),
+            sew_stretch_alpha: 0.5,
             stretch_alpha: 0.0,
-            bend_alpha: 100.0,
-            sew_speed: 400.0,
-            sew_tolerance: 0.2,
-            max_sew_frames: 120,
-            sew_stall_frames: 10,
-            min_drape_frames: 20,
-            max_drape_frames: 80,
-            rest_speed: 2.0,
+            compress_alpha: 2.0,
+            bend_alpha: 50.0,
+            stitch_alpha: 0.0,
+            close_frames: 30,
+            sew_tolerance: 0.5,
+            max_sew_frames: 60,
+            abandon_gap: 2.0,
+            min_drape_frames: 15,
+            max_drape_frames: 50,
+            rest_speed: 3.0,
             collision_offset: 0.3,
-            friction: 0.6,
-            sew_damping: 5.0,
-            stretch_iterations: 1,
+            friction: 0.5,
+            sew_damping: 8.0,
             drape_damping: 2.0,
+            max_speed: 40.0,
+            contact_weight: 0.1,
+            gravity_ramp_frames: 20,
+            over_relaxation: 1.0,
+            strain_limit: 1.03,
+            strain_sweeps: 8,
         }
     }
 }
@@ -81,6 +122,15 @@ pub struct SimStats {
     pub sewn: bool,
     /// Whether draping came to rest before its frame limit.
     pub settled: bool,
+}
+
+/// The phase a frame belongs to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Phase {
+    /// Sewing, with the stitches' rest lengths at this share of their initial gaps.
+    Sew(f32),
+    /// Draping under gravity.
+    Drape,
 }
 
 /// The simulation state of one cloth.
@@ -103,6 +153,8 @@ pub struct Simulation {
     /// For each particle, the particle it is welded to (itself unless welded).
     pub welded_to: Vec<u32>,
     prev: Vec<Vec3>,
+    /// Inverse masses scaled for contact while draping (see `SimParams::contact_weight`).
+    wc: Vec<f32>,
 }
 
 impl Simulation {
@@ -122,13 +174,14 @@ impl Simulation {
         let stitches = cloth
             .stitches
             .iter()
-            .map(|&[a, b]| StitchConstraint { a, b })
+            .map(|&[a, b]| StitchConstraint::new(&x, a, b))
             .collect();
         Simulation {
             sew_gaps: Vec::new(),
             welded_to: (0..x.len() as u32).collect(),
             v: vec![Vec3::ZERO; x.len()],
             w: vec![1.0; x.len()],
+            wc: vec![1.0; x.len()],
             prev: x.clone(),
             x,
             stretch,
@@ -137,20 +190,38 @@ impl Simulation {
         }
     }
 
-    /// Advance one frame; `sewing` selects the sewing phase: no gravity, no friction, and
-    /// stitches pulled together at most at the sew speed.
-    pub fn frame(&mut self, body: Option<&SdfGrid>, p: &SimParams, sewing: bool) {
-        let dt = p.frame_dt / p.substeps as f32;
-        let gravity = if sewing { Vec3::ZERO } else { p.gravity };
-        let damping = (1.0
-            - if sewing {
-                p.sew_damping
-            } else {
-                p.drape_damping
-            } * dt)
-            .max(0.0);
-        let max_step = p.sew_speed * dt;
-        for _ in 0..p.substeps {
+    /// Advance one frame of `phase`; sewing starts the frame at `share` of the stitches' initial
+    /// gaps and ends it at `share_end`, shrinking them evenly over the substeps.
+    pub fn frame(&mut self, body: Option<&SdfGrid>, p: &SimParams, phase: Phase, share_end: f32) {
+        self.frame_with_gravity(body, p, phase, share_end, 1.0);
+    }
+
+    /// [`Simulation::frame`] with gravity scaled by `gravity_share` while draping.
+    pub fn frame_with_gravity(
+        &mut self,
+        body: Option<&SdfGrid>,
+        p: &SimParams,
+        phase: Phase,
+        share_end: f32,
+        gravity_share: f32,
+    ) {
+        let substeps = match phase {
+            Phase::Sew(_) => p.sew_substeps,
+            Phase::Drape => p.substeps,
+        }
+        .max(1);
+        let dt = p.frame_dt / substeps as f32;
+        let (gravity, damping, stretch_alpha, friction) = match phase {
+            Phase::Sew(_) => (Vec3::ZERO, p.sew_damping, p.sew_stretch_alpha, 0.0),
+            Phase::Drape => (
+                p.gravity * gravity_share,
+                p.drape_damping,
+                p.stretch_alpha,
+                p.friction,
+            ),
+        };
+        let keep = (1.0 - damping * dt).max(0.0);
+        for step in 0..substeps {
             for i in 0..self.x.len() {
                 self.prev[i] = self.x[i];
                 if self.w[i] > 0.0 {
@@ -158,31 +229,100 @@ impl Simulation {
                     self.x[i] += self.v[i] * dt;
                 }
             }
-            if sewing {
-                for s in &self.stitches {
-                    s.project(&mut self.x, &self.w, max_step);
+            let mut weights = std::mem::take(&mut self.wc);
+            weights.clone_from(&self.w);
+            if let (Phase::Drape, Some(sdf)) = (phase, body) {
+                let margin = p.collision_offset + 0.3;
+                for (i, w) in weights.iter_mut().enumerate() {
+                    if sdf.distance(self.x[i]) < margin {
+                        *w *= p.contact_weight;
+                    }
                 }
             }
-            for _ in 0..p.stretch_iterations {
+            let weights = &weights;
+            let share = match phase {
+                Phase::Sew(start) => {
+                    let t = (step + 1) as f32 / substeps as f32;
+                    Some(start + (share_end - start) * t)
+                }
+                Phase::Drape => None,
+            };
+            for _ in 0..p.iterations {
+                if let Some(share) = share {
+                    for s in &self.stitches {
+                        s.project(&mut self.x, weights, share, p.stitch_alpha);
+                    }
+                }
                 for c in &self.stretch {
-                    c.project(&mut self.x, &self.w, p.stretch_alpha);
+                    c.project_relaxed(
+                        &mut self.x,
+                        weights,
+                        stretch_alpha,
+                        p.compress_alpha,
+                        p.over_relaxation,
+                    );
+                }
+                for c in &self.bend {
+                    c.project(&mut self.x, weights, p.bend_alpha);
+                }
+                if let Some(sdf) = body {
+                    self.collide(sdf, p.collision_offset, friction);
                 }
             }
-            for c in &self.bend {
-                c.project(&mut self.x, &self.w, p.bend_alpha);
-            }
-            if let Some(sdf) = body {
-                self.collide(
-                    sdf,
-                    p.collision_offset,
-                    if sewing { 0.0 } else { p.friction },
-                );
-            }
+            self.wc = weights.clone();
+            let cap = match phase {
+                Phase::Sew(_) => f32::INFINITY,
+                Phase::Drape => p.max_speed,
+            };
             for i in 0..self.x.len() {
-                self.v[i] = (self.x[i] - self.prev[i]) * (damping / dt);
+                let v = (self.x[i] - self.prev[i]) * (keep / dt);
+                let speed = v.length();
+                self.v[i] = if speed > cap { v * (cap / speed) } else { v };
             }
         }
+        if phase == Phase::Drape {
+            self.limit_strain(body, p);
+        }
         self.follow_welds();
+    }
+
+    /// Shorten every edge stretched past `strain_limit` to it, sweeping from the top down until
+    /// none is or the sweeps run out; the body pushes the cloth back out after each sweep. The
+    /// lower end of a sloping edge takes most of the correction (shock propagation: what hangs
+    /// is pulled up to what holds it), so one sweep carries the support down a whole panel.
+    fn limit_strain(&mut self, body: Option<&SdfGrid>, p: &SimParams) {
+        for _ in 0..p.strain_sweeps {
+            let mut worst = 0.0f32;
+            for c in &self.stretch {
+                let (a, b) = (c.a as usize, c.b as usize);
+                let d = self.x[b] - self.x[a];
+                let len = d.length();
+                let limit = c.rest * p.strain_limit;
+                if len <= limit {
+                    continue;
+                }
+                let slope = (d.y / len).clamp(-1.0, 1.0);
+                let (wa, wb) = (
+                    self.w[a] * (1.0 + slope) * 0.5,
+                    self.w[b] * (1.0 - slope) * 0.5,
+                );
+                let wsum = wa + wb;
+                if wsum == 0.0 {
+                    continue;
+                }
+                worst = worst.max(len / c.rest);
+                let dl = (len - limit) / wsum;
+                let n = d / len;
+                self.x[a] += n * (dl * wa);
+                self.x[b] -= n * (dl * wb);
+            }
+            if let Some(sdf) = body {
+                self.collide(sdf, p.collision_offset, 0.0);
+            }
+            if worst <= p.strain_limit + 0.01 {
+                break;
+            }
+        }
     }
 
     /// Weld every stitched pair into one particle at the pair's centroid; constraints then act on
@@ -234,6 +374,15 @@ impl Simulation {
         self.bend = self.bend.iter().map(remap).filter(|c| c.a != c.b).collect();
         self.welded_to = rep;
         self.follow_welds();
+        self.sort_from_the_top();
+    }
+
+    /// Order the stretch constraints from the highest to the lowest, so that each Gauss-Seidel
+    /// sweep carries the support of a hanging garment (shoulders, hips) all the way down.
+    pub fn sort_from_the_top(&mut self) {
+        let x = &self.x;
+        let top = |c: &DistanceConstraint| -x[c.a as usize].y.max(x[c.b as usize].y);
+        self.stretch.sort_by(|a, b| top(a).total_cmp(&top(b)));
     }
 
     fn follow_welds(&mut self) {
@@ -246,6 +395,10 @@ impl Simulation {
         }
     }
 
+    /// Push every particle that is closer to the body than `offset` back out along the normal;
+    /// with `friction` > 0, position-based Coulomb friction (Macklin et al. 2014) then cancels
+    /// the substep's tangential motion when it is under `friction` times the push (static), and
+    /// shortens it by that much otherwise (kinetic).
     fn collide(&mut self, sdf: &SdfGrid, offset: f32, friction: f32) {
         for i in 0..self.x.len() {
             if self.w[i] == 0.0 {
@@ -256,10 +409,19 @@ impl Simulation {
                 continue;
             }
             let n = sdf.gradient(self.x[i]);
-            self.x[i] += n * (offset - d);
-            let step = self.x[i] - self.prev[i];
-            let tangential = step - n * n.dot(step);
-            self.x[i] -= tangential * friction;
+            let push = offset - d;
+            self.x[i] += n * push;
+            if friction > 0.0 {
+                let step = self.x[i] - self.prev[i];
+                let tangential = step - n * n.dot(step);
+                let slide = tangential.length();
+                let stop = friction * push;
+                self.x[i] -= if slide <= stop {
+                    tangential
+                } else {
+                    tangential * (stop / slide)
+                };
+            }
         }
     }
 
@@ -278,34 +440,33 @@ impl Simulation {
         self.v.iter().map(|v| v.length()).sum::<f32>() / self.v.len().max(1) as f32
     }
 
-    /// Sew, weld the stitched pairs, then drape, each phase until converged or out of frames.
+    /// Sew (closing the stitches over `close_frames`, then holding them until every gap is
+    /// within the tolerance), weld the stitched pairs, then drape until at rest. Draping is
+    /// skipped when sewing leaves a gap over `abandon_gap`.
     pub fn run(&mut self, body: Option<&SdfGrid>, p: &SimParams) -> SimStats {
         let mut stats = SimStats::default();
-        let mut best = f32::INFINITY;
-        let mut stalled = 0;
+        let close = p.close_frames.max(1) as f32;
         while stats.sew_frames < p.max_sew_frames && !self.stitches.is_empty() {
-            self.frame(body, p, true);
+            let k = stats.sew_frames as f32;
+            let start = (1.0 - k / close).max(0.0);
+            let end = (1.0 - (k + 1.0) / close).max(0.0);
+            self.frame(body, p, Phase::Sew(start), end);
             stats.sew_frames += 1;
-            let gap = self.max_stitch_gap();
-            if gap < p.sew_tolerance {
+            if end == 0.0 && self.max_stitch_gap() < p.sew_tolerance {
                 stats.sewn = true;
                 break;
-            }
-            if gap < 0.98 * best {
-                best = gap;
-                stalled = 0;
-            } else {
-                stalled += 1;
-                if stalled >= p.sew_stall_frames {
-                    break;
-                }
             }
         }
         stats.sewn |= self.stitches.is_empty();
         self.sew_gaps = self.stitch_gaps();
+        if self.sew_gaps.iter().any(|&g| !(g <= p.abandon_gap)) {
+            return stats;
+        }
         self.weld();
         while stats.drape_frames < p.max_drape_frames {
-            self.frame(body, p, false);
+            let ramp = p.gravity_ramp_frames.max(1) as f32;
+            let g = ((stats.drape_frames + 1) as f32 / ramp).min(1.0);
+            self.frame_with_gravity(body, p, Phase::Drape, 0.0, g);
             stats.drape_frames += 1;
             if stats.drape_frames >= p.min_drape_frames && self.mean_speed() < p.rest_speed {
                 stats.settled = true;
@@ -385,23 +546,20 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn sewing_closes_stitches_at_the_sew_speed() {
+    fn sewing_closes_stitches_gradually() {
         let mut cloth = sheet(4, 2.0, 0.0);
         cloth.stitches = vec![[0, 4], [20, 24]];
         let mut sim = Simulation::new(&cloth);
         let p = SimParams {
-            stretch_alpha: 1e3,
             max_drape_frames: 0,
             ..SimParams::default()
         };
-        sim.frame(None, &p, true);
-        let moved = 8.0 - sim.max_stitch_gap();
-        let bound = p.sew_speed * p.frame_dt;
-        assert!(
-            moved > 0.0 && moved <= bound + 1e-3,
-            "moved {moved} > {bound}"
-        );
+        sim.frame(None, &p, Phase::Sew(1.0), 0.9);
+        let gap = sim.max_stitch_gap();
+        assert!(gap > 6.5 && gap < 7.8, "a tenth of the gap closes: {gap}");
         let stats = sim.run(None, &p);
-        assert!(stats.sewn && sim.max_stitch_gap() < p.sew_tolerance);
+        assert!(stats.sewn && stats.sew_frames >= p.close_frames);
+        assert!(sim.sew_gaps.iter().all(|&g| g < p.sew_tolerance));
+        assert_eq!(sim.x[0], sim.x[4], "the closed pairs are welded");
     }
 }

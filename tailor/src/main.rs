@@ -24,6 +24,10 @@ enum Command {
     Render(commands::render::Args),
     /// Draw a random sample of a template.
     Sample(commands::sample::Args),
+    /// Sew and drape a pattern on a body; exits with status 1 when the drape fails the checks.
+    Drape(commands::drape::Args),
+    /// Generate the synthetic training dataset.
+    Datagen(commands::datagen::Args),
 }
 
 fn main() -> ExitCode {
@@ -32,6 +36,8 @@ fn main() -> ExitCode {
         Command::Validate(args) => commands::validate::run(args),
         Command::Render(args) => commands::render::run(args),
         Command::Sample(args) => commands::sample::run(args),
+        Command::Drape(args) => commands::drape::run(args),
+        Command::Datagen(args) => commands::datagen::run(args),
     };
     match result {
         Ok(code) => code,

@@ -1,5 +1,7 @@
 //! One module per subcommand, and what they share.
 
+pub mod datagen;
+pub mod drape;
 pub mod render;
 pub mod sample;
 pub mod validate;

@@ -1,0 +1,75 @@
+//! `tailor datagen --out DIR --per-type N --seed S [--types ...]`: the training dataset.
+//!
+//! Runs [`drape::dataset::run`] in parallel with a progress bar; an interrupted run resumes
+//! where it stopped (finished items keep their `meta.json`), and the same seed gives the same
+//! dataset. The layout and file formats are documented in `drape::dataset`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Result, bail};
+use drape::dataset::{DatagenConfig, run as generate};
+use pattern::templates::GARMENT_TYPES;
+
+/// Arguments of `tailor datagen`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The output folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Garments per type.
+    #[arg(long)]
+    per_type: usize,
+    /// The run's seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Garment types (template names); all 19 by default.
+    #[arg(long, num_args = 1..)]
+    types: Vec<String>,
+    /// Points per cloud.
+    #[arg(long, default_value_t = 4096)]
+    points: usize,
+    /// Hide the progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let mut cfg = DatagenConfig::new(&args.out, args.per_type, args.seed);
+    cfg.points = args.points;
+    if !args.types.is_empty() {
+        if let Some(bad) = args
+            .types
+            .iter()
+            .find(|t| !GARMENT_TYPES.contains(&t.as_str()))
+        {
+            bail!(
+                "unknown garment type {bad}; known: {}",
+                GARMENT_TYPES.join(", ")
+            );
+        }
+        cfg.types = args.types;
+    }
+    let stats = generate(&cfg, !args.quiet)?;
+    let num = |k: &str| stats[k].as_f64().unwrap_or(0.0);
+    println!(
+        "{} of {} items accepted; {} drapes, {:.0} ms each; {:.1} accepted garments/min, {:.1} drapes/min",
+        stats["accepted"],
+        stats["items"],
+        stats["drapes"],
+        num("mean_drape_ms"),
+        num("accepted_per_minute"),
+        num("drapes_per_minute")
+    );
+    for (t, s) in stats["per_type"].as_object().into_iter().flatten() {
+        println!(
+            "{t:24} accepted {}/{}  rejected attempts {:.0}%  {}",
+            s["accepted"],
+            s["items"],
+            100.0 * s["rejection_rate"].as_f64().unwrap_or(0.0),
+            s["reasons"]
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
