@@ -1,17 +1,56 @@
-//! Drape every garment type's template on the T-pose body; write the contact sheet
+//! Drape every garment type on the T-pose body; write the contact sheet
 //! (`drape/docs/contact_sheet.png`) and one sample scan per type in `public/samples/`
 //! (`<type>.glb` beside its ground-truth `<type>.json`).
+//!
+//! Each type shows its template when that passes the checks, else the first of its seeded
+//! samples (`pattern::sampling::sample(template, seed)`, seeds 1 to 12) that does; a type
+//! with none is drawn from its best try and reported.
 //!
 //! Run from the workspace root: `cargo run -p drape --release --example contact_sheet`.
 
 use std::fs;
 
 use drape::body::{Body, BodyPose};
-use drape::drape::{DrapeParams, drape};
+use drape::drape::{DrapeParams, Draped, drape};
 use drape::glb::write_glb;
 use drape::render::render_views;
 use image::{GenericImage, RgbImage};
+use pattern::Pattern;
+use pattern::sampling::sample;
 use pattern::templates::{GARMENT_TYPES, template};
+use rayon::prelude::*;
+
+/// The most seeded samples tried per type.
+const MAX_SEED: u64 = 12;
+
+/// The template or the first accepted sample, else the try with the fewest broken limits.
+fn first_accepted(name: &str, body: &Body) -> (u64, Pattern, Draped) {
+    let base = template(name).expect("bundled template");
+    let mut best: Option<(u64, Pattern, Draped)> = None;
+    for seed in 0..=MAX_SEED {
+        let pattern = if seed == 0 {
+            base.clone()
+        } else {
+            match sample(&base, seed) {
+                Ok(p) => p,
+                Err(_) => continue,
+            }
+        };
+        let Ok(d) = drape(&pattern, body, &DrapeParams::default()) else {
+            continue;
+        };
+        if d.accepted() {
+            return (seed, pattern, d);
+        }
+        if best
+            .as_ref()
+            .is_none_or(|b| d.rejections.len() < b.2.rejections.len())
+        {
+            best = Some((seed, pattern, d));
+        }
+    }
+    best.expect("some try drapes")
+}
 
 fn main() -> std::io::Result<()> {
     let body = Body::shared(BodyPose::TPose);
@@ -20,9 +59,11 @@ fn main() -> std::io::Result<()> {
     let mut sheet = RgbImage::from_pixel(cols * tile * 2, rows * tile, image::Rgb([255, 255, 255]));
     fs::create_dir_all("public/samples")?;
     fs::create_dir_all("drape/docs")?;
-    for (k, name) in GARMENT_TYPES.iter().enumerate() {
-        let pattern = template(name).expect("bundled template");
-        let d = drape(&pattern, body, &DrapeParams::default()).expect("template drapes");
+    let results: Vec<_> = GARMENT_TYPES
+        .par_iter()
+        .map(|name| (name, first_accepted(name, body)))
+        .collect();
+    for (k, (name, (seed, pattern, d))) in results.iter().enumerate() {
         let verdict = if d.accepted() {
             "accepted".to_string()
         } else {
@@ -33,7 +74,7 @@ fn main() -> std::io::Result<()> {
                 .join("; ")
         };
         println!(
-            "{name}: {} vertices, {verdict}",
+            "{name}: seed {seed}, {} vertices, {verdict}",
             d.cloth.mesh.positions.len()
         );
         let views = render_views(&body.mesh, &d.cloth, &[0.0, 180.0], tile);

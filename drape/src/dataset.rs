@@ -141,10 +141,10 @@ pub fn generate_item(
 ) -> io::Result<Value> {
     let dir = cfg.out.join(item_dir(garment_type, index));
     let meta_path = dir.join("meta.json");
-    if let Ok(text) = fs::read_to_string(&meta_path) {
-        if let Ok(meta) = serde_json::from_str::<Value>(&text) {
-            return Ok(meta);
-        }
+    if let Ok(text) = fs::read_to_string(&meta_path)
+        && let Ok(meta) = serde_json::from_str::<Value>(&text)
+    {
+        return Ok(meta);
     }
     let template = templates::template(garment_type).ok_or_else(|| {
         io::Error::new(

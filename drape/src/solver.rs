@@ -459,7 +459,11 @@ impl Simulation {
         }
         stats.sewn |= self.stitches.is_empty();
         self.sew_gaps = self.stitch_gaps();
-        if self.sew_gaps.iter().any(|&g| !(g <= p.abandon_gap)) {
+        if self
+            .sew_gaps
+            .iter()
+            .any(|&g| g.is_nan() || g > p.abandon_gap)
+        {
             return stats;
         }
         self.weld();

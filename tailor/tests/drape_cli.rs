@@ -1,0 +1,58 @@
+//! End-to-end tests of `tailor drape` on bundled templates (coarse cloth, so that they run in
+//! seconds in debug builds).
+
+use std::process::Command;
+
+fn template(name: &str) -> String {
+    format!(
+        "{}/../../shared/data/templates/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+#[test]
+fn drape_writes_a_glb_and_png_and_reports_failed_checks() {
+    let dir = std::env::temp_dir().join(format!("tailor-drape-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (glb, png) = (dir.join("skirt.glb"), dir.join("skirt.png"));
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .args(["drape", &template("skirt_2_panels"), "--edge", "4", "--glb"])
+        .arg(&glb)
+        .arg("--png")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("max stretch"));
+    let bytes = std::fs::read(&glb).unwrap();
+    assert_eq!(&bytes[..4], b"glTF");
+    assert!(std::fs::metadata(&png).unwrap().len() > 1000);
+
+    let failed = dir.join("wb_pants.glb");
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .args([
+            "drape",
+            &template("wb_pants_straight"),
+            "--edge",
+            "4",
+            "--glb",
+        ])
+        .arg(&failed)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "the 52 cm waistband cannot close unstretched"
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("fails the checks"));
+    assert!(
+        failed.is_file(),
+        "outputs are written even when the checks fail"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
