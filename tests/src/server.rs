@@ -1,13 +1,17 @@
 //! A static file server for the built app, on a free loopback port, that a test can stop.
 
+use std::io::{BufRead, BufReader, Write};
+use std::net::{TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
-use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
-use tiny_http::{Header, Response, Server};
+use std::time::Duration;
 
 /// Serves a folder over HTTP on 127.0.0.1 until stopped or dropped.
 pub struct StaticServer {
-    server: Arc<Server>,
+    stopping: Arc<AtomicBool>,
+    connections: Arc<Mutex<Vec<TcpStream>>>,
     thread: Option<JoinHandle<()>>,
     port: u16,
 }
@@ -15,22 +19,33 @@ pub struct StaticServer {
 impl StaticServer {
     /// Starts serving `root` on a free port.
     pub fn start(root: &Path) -> Self {
-        let server = Arc::new(Server::http("127.0.0.1:0").expect("bind a loopback port"));
-        let port = server
-            .server_addr()
-            .to_ip()
-            .expect("an IP listener")
-            .port();
+        let listener = TcpListener::bind("127.0.0.1:0").expect("bind a loopback port");
+        listener
+            .set_nonblocking(true)
+            .expect("a non-blocking listener");
+        let port = listener.local_addr().expect("a local address").port();
+        let stopping = Arc::new(AtomicBool::new(false));
+        let stop = Arc::clone(&stopping);
+        let connections = Arc::new(Mutex::new(Vec::new()));
+        let open = Arc::clone(&connections);
         let root = root.to_path_buf();
-        let serving = Arc::clone(&server);
         let thread = std::thread::spawn(move || {
-            for request in serving.incoming_requests() {
-                let response = respond(&root, request.url());
-                let _ = request.respond(response);
+            while !stop.load(Ordering::Relaxed) {
+                match listener.accept() {
+                    Ok((stream, _)) => {
+                        if let Ok(handle) = stream.try_clone() {
+                            open.lock().expect("connection list").push(handle);
+                        }
+                        let root = root.clone();
+                        std::thread::spawn(move || serve_connection(&root, stream));
+                    }
+                    Err(_) => std::thread::sleep(Duration::from_millis(5)),
+                }
             }
         });
         Self {
-            server,
+            stopping,
+            connections,
             thread: Some(thread),
             port,
         }
@@ -48,9 +63,12 @@ impl StaticServer {
 
     /// Stops serving and closes the port, so that the browser finds the network gone.
     pub fn stop(&mut self) {
-        self.server.unblock();
+        self.stopping.store(true, Ordering::Relaxed);
         if let Some(thread) = self.thread.take() {
             thread.join().expect("server thread ends cleanly");
+        }
+        for connection in self.connections.lock().expect("connection list").drain(..) {
+            let _ = connection.shutdown(std::net::Shutdown::Both);
         }
     }
 }
@@ -61,23 +79,60 @@ impl Drop for StaticServer {
     }
 }
 
-fn respond(root: &Path, url: &str) -> Response<std::io::Cursor<Vec<u8>>> {
-    let path = url.split(['?', '#']).next().unwrap_or("/");
-    match resolve(root, path).and_then(|file| std::fs::read(&file).ok().map(|b| (file, b))) {
-        Some((file, bytes)) => {
-            let mime = Header::from_bytes("Content-Type", content_type(&file)).expect("header");
-            let fresh = Header::from_bytes("Cache-Control", "no-cache").expect("header");
-            Response::from_data(bytes)
-                .with_header(mime)
-                .with_header(fresh)
+/// Answers the requests of one connection (HTTP/1.1 keep-alive included) until it closes.
+fn serve_connection(root: &Path, stream: TcpStream) {
+    let _ = stream.set_nonblocking(false);
+    let _ = stream.set_read_timeout(Some(Duration::from_secs(5)));
+    let mut reader = BufReader::new(match stream.try_clone() {
+        Ok(s) => s,
+        Err(_) => return,
+    });
+    let mut writer = stream;
+    loop {
+        let mut request_line = String::new();
+        if reader.read_line(&mut request_line).unwrap_or(0) == 0 {
+            break;
         }
-        None => Response::from_string("not found").with_status_code(404),
+        let mut header = String::new();
+        while reader.read_line(&mut header).unwrap_or(0) > 2 {
+            header.clear();
+        }
+        let path = request_line.split_whitespace().nth(1).unwrap_or("/");
+        if writer.write_all(&respond(root, path)).is_err() {
+            break;
+        }
     }
+    // The server keeps a handle to every connection, so closing needs an explicit shutdown.
+    let _ = writer.shutdown(std::net::Shutdown::Both);
+}
+
+fn respond(root: &Path, url: &str) -> Vec<u8> {
+    let path = url.split(['?', '#']).next().unwrap_or("/");
+    let (status, mime, body) = match resolve(root, path).and_then(|f| read(&f)) {
+        Some((mime, body)) => ("200 OK", mime, body),
+        None => ("404 Not Found", "text/plain", b"not found".to_vec()),
+    };
+    let mut reply = format!(
+        "HTTP/1.1 {status}\r\nContent-Type: {mime}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\n\r\n",
+        body.len()
+    )
+    .into_bytes();
+    reply.extend(body);
+    reply
+}
+
+fn read(file: &Path) -> Option<(&'static str, Vec<u8>)> {
+    std::fs::read(file)
+        .ok()
+        .map(|body| (content_type(file), body))
 }
 
 fn resolve(root: &Path, url_path: &str) -> Option<PathBuf> {
     let relative = Path::new(url_path.trim_start_matches('/'));
-    if relative.components().any(|c| !matches!(c, Component::Normal(_))) {
+    if relative
+        .components()
+        .any(|c| !matches!(c, Component::Normal(_)))
+    {
         return None;
     }
     let file = root.join(relative);
@@ -106,12 +161,12 @@ fn content_type(file: &Path) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::io::{Read, Write};
-    use std::net::TcpStream;
+    use std::io::Read;
 
     fn get(port: u16, path: &str) -> String {
         let mut stream = TcpStream::connect(("127.0.0.1", port)).unwrap();
-        write!(stream, "GET {path} HTTP/1.0\r\n\r\n").unwrap();
+        write!(stream, "GET {path} HTTP/1.1\r\n\r\n").unwrap();
+        stream.shutdown(std::net::Shutdown::Write).unwrap();
         let mut reply = String::new();
         stream.read_to_string(&mut reply).unwrap();
         reply
@@ -125,7 +180,7 @@ mod tests {
         let mut server = StaticServer::start(dir.path());
         assert!(get(server.port(), "/").contains("<p>hi</p>"));
         assert!(get(server.port(), "/app.wasm?v=1").contains("application/wasm"));
-        assert!(get(server.port(), "/../Cargo.toml").starts_with("HTTP/1.0 404"));
+        assert!(get(server.port(), "/../Cargo.toml").starts_with("HTTP/1.1 404"));
         server.stop();
         assert!(TcpStream::connect(("127.0.0.1", server.port())).is_err());
     }

@@ -20,6 +20,7 @@ async fn with_webgpu_the_page_computes_on_webgpu() {
     let browser = Browser::launch(ComputeMode::WebGpu).await;
     browser.client.goto(&server.url()).await.unwrap();
     let status = wait_for_compute_status(&browser.client).await;
+    println!("page says: {}", status.text);
     assert_eq!(status.state, "ready", "{}", status.text);
     assert_eq!(status.backend, "webgpu", "{}", status.text);
     assert!(status.text.contains("WebGPU ("), "{}", status.text);
@@ -33,6 +34,7 @@ async fn without_webgpu_the_page_falls_back_to_the_cpu() {
     let browser = Browser::launch(ComputeMode::Cpu).await;
     browser.client.goto(&server.url()).await.unwrap();
     let status = wait_for_compute_status(&browser.client).await;
+    println!("page says: {}", status.text);
     assert_eq!(status.state, "ready", "{}", status.text);
     assert_eq!(status.backend, "cpu", "{}", status.text);
     assert!(status.text.contains("CPU"), "{}", status.text);

@@ -129,7 +129,9 @@ mod tests {
 
     #[wasm_bindgen_test]
     async fn flex_runs_in_the_browser() {
-        let report = run_self_test(&ComputeDevice::cpu(None).device).await.unwrap();
+        let report = run_self_test(&ComputeDevice::cpu(None).device)
+            .await
+            .unwrap();
         assert!(report.passed(), "max error {}", report.max_error);
     }
 

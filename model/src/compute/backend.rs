@@ -70,7 +70,11 @@ pub async fn select_device() -> ComputeDevice {
 
 #[cfg(any(feature = "wgpu", feature = "webgpu"))]
 fn describe_adapter(info: &burn::tensor::wgpu::wgpu::AdapterInfo) -> String {
-    let parts = [info.name.as_str(), info.driver.as_str(), info.driver_info.as_str()];
+    let parts = [
+        info.name.as_str(),
+        info.driver.as_str(),
+        info.driver_info.as_str(),
+    ];
     let described: Vec<&str> = parts.into_iter().filter(|p| !p.is_empty()).collect();
     if described.is_empty() {
         format!("{:?} adapter", info.backend)

@@ -57,7 +57,10 @@ fn reference_result() -> Vec<f64> {
 }
 
 fn checksum(values: impl Iterator<Item = f64>) -> f64 {
-    values.enumerate().map(|(k, v)| (k % 97 + 1) as f64 * v).sum()
+    values
+        .enumerate()
+        .map(|(k, v)| (k % 97 + 1) as f64 * v)
+        .sum()
 }
 
 /// The checksum a correct device must report, computed without burn.
