@@ -4,13 +4,14 @@
 //!
 //! Each type shows its template when that passes the checks, else the first of its seeded
 //! samples (`pattern::sampling::sample(template, seed)`, seeds 1 to 12) that does; a type
-//! with none is drawn from its best try and reported.
+//! with none is drawn from its best try and reported. A garment with a waistband is draped on
+//! (and drawn with) the body fitted to its band, `drape::body::body_for`.
 //!
 //! Run from the workspace root: `cargo run -p drape --release --example contact_sheet`.
 
 use std::fs;
 
-use drape::body::{Body, BodyPose};
+use drape::body::{Body, BodyPose, body_for};
 use drape::drape::{DrapeParams, Draped, drape};
 use drape::glb::write_glb;
 use drape::render::render_views;
@@ -24,9 +25,9 @@ use rayon::prelude::*;
 const MAX_SEED: u64 = 12;
 
 /// The template or the first accepted sample, else the try with the fewest broken limits.
-fn first_accepted(name: &str, body: &Body) -> (u64, Pattern, Draped) {
+fn first_accepted(name: &str) -> (u64, Pattern, Draped, &'static Body) {
     let base = template(name).expect("bundled template");
-    let mut best: Option<(u64, Pattern, Draped)> = None;
+    let mut best: Option<(u64, Pattern, Draped, &'static Body)> = None;
     for seed in 0..=MAX_SEED {
         let pattern = if seed == 0 {
             base.clone()
@@ -36,24 +37,24 @@ fn first_accepted(name: &str, body: &Body) -> (u64, Pattern, Draped) {
                 Err(_) => continue,
             }
         };
+        let body = body_for(&pattern, BodyPose::TPose);
         let Ok(d) = drape(&pattern, body, &DrapeParams::default()) else {
             continue;
         };
         if d.accepted() {
-            return (seed, pattern, d);
+            return (seed, pattern, d, body);
         }
         if best
             .as_ref()
             .is_none_or(|b| d.rejections.len() < b.2.rejections.len())
         {
-            best = Some((seed, pattern, d));
+            best = Some((seed, pattern, d, body));
         }
     }
     best.expect("some try drapes")
 }
 
 fn main() -> std::io::Result<()> {
-    let body = Body::shared(BodyPose::TPose);
     let (cols, tile) = (4u32, 240u32);
     let rows = (GARMENT_TYPES.len() as u32).div_ceil(cols);
     let mut sheet = RgbImage::from_pixel(cols * tile * 2, rows * tile, image::Rgb([255, 255, 255]));
@@ -61,9 +62,9 @@ fn main() -> std::io::Result<()> {
     fs::create_dir_all("drape/docs")?;
     let results: Vec<_> = GARMENT_TYPES
         .par_iter()
-        .map(|name| (name, first_accepted(name, body)))
+        .map(|name| (name, first_accepted(name)))
         .collect();
-    for (k, (name, (seed, pattern, d))) in results.iter().enumerate() {
+    for (k, (name, (seed, pattern, d, body))) in results.iter().enumerate() {
         let verdict = if d.accepted() {
             "accepted".to_string()
         } else {

@@ -1,6 +1,9 @@
 //! The mannequin bodies shipped with the crate, aligned to the pattern templates' frame.
 
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+use pattern::{Pattern, rotation};
 
 use crate::mesh::TriMesh;
 use crate::obj::parse_obj;
@@ -122,16 +125,153 @@ impl Body {
 /// height scaled by [`BODY_HEIGHT_SCALE`] with the feet at [`BODY_FEET_Y`], sections reshaped
 /// by [`GIRTH_PROFILE`] (arms by [`ARM_GIRTH_SCALE`]), legs spread by [`LEG_SPREAD_DEGREES`].
 pub fn aligned_mesh(pose: BodyPose) -> TriMesh {
+    aligned_mesh_with(pose, &girth_scale)
+}
+
+/// [`aligned_mesh`] with the girth profile `scale` (height to factor) instead of
+/// [`GIRTH_PROFILE`]; the arms keep the profile's shoulder width.
+pub fn aligned_mesh_with(pose: BodyPose, scale: &dyn Fn(f32) -> f32) -> TriMesh {
     let mut mesh = parse_obj(pose.obj_text()).expect("shipped body OBJ is valid");
     for p in &mut mesh.positions {
-        *p = fit_girth(Vec3::new(
-            p.x * 100.0,
-            p.y * 100.0 * BODY_HEIGHT_SCALE + BODY_FEET_Y,
-            p.z * 100.0,
-        ));
+        *p = fit_girth(
+            Vec3::new(
+                p.x * 100.0,
+                p.y * 100.0 * BODY_HEIGHT_SCALE + BODY_FEET_Y,
+                p.z * 100.0,
+            ),
+            scale,
+        );
     }
     spread_legs(&mut mesh);
     mesh
+}
+
+/// The share of a waistband's length the fitted body's girth at the waistband is given: the
+/// band closes round it with room for the collision offset (2π · 0.3 cm) and for the gathered
+/// cloth sewn to it (the templates gather skirts and trousers of up to twice the band's length
+/// into it), without stretching. 0.93 left 57-88% of the waistband drapes stretched beyond
+/// 10% just under the band; 0.85 leaves 0-40%.
+pub const WAIST_FIT_SHARE: f32 = 0.85;
+
+/// How fast (factor per cm) a waist fitted to a waistband widens back to the girth profile
+/// above and below the band.
+pub const WAIST_FIT_SLOPE: f32 = 0.015;
+
+/// The half height (cm) around the waistband's centre over which the fitted girth is held.
+pub const WAIST_FIT_HALF_HEIGHT: f32 = 2.5;
+
+/// The girth steps (cm) fitted bodies are built at (rounded down), so that they can be shared.
+pub const WAIST_FIT_STEP: f32 = 2.0;
+
+/// The perimeter (cm) of the convex hull of the torso's horizontal section at height `y`, an
+/// estimate of the girth a band round it must have (the arms and, below the crotch, the gap
+/// between the legs are bridged as a tape measure would).
+pub fn girth_at(mesh: &TriMesh, y: f32) -> f32 {
+    let mut pts: Vec<(f32, f32)> = mesh
+        .positions
+        .iter()
+        .filter(|p| (p.y - y).abs() < 0.75 && p.x.abs() < SHOULDER_X + 5.0)
+        .map(|p| (p.x, p.z))
+        .collect();
+    if pts.len() < 3 {
+        return 0.0;
+    }
+    pts.sort_by(|a, b| a.partial_cmp(b).expect("finite body coordinates"));
+    let cross = |o: (f32, f32), a: (f32, f32), b: (f32, f32)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
+    let mut hull: Vec<(f32, f32)> = Vec::new();
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &(f32, f32)>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    (0..hull.len())
+        .map(|i| {
+            let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+            ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt()
+        })
+        .sum()
+}
+
+/// A pattern's waistband: the height (cm) of its centre and its length (cm), the summed widths
+/// of the panels named `wb_*` or `waistband*`; `None` when it has none.
+pub fn waistband_of(pattern: &Pattern) -> Option<(f32, f32)> {
+    let (mut length, mut y_sum, mut count) = (0.0f64, 0.0f64, 0usize);
+    for (name, panel) in &pattern.panels {
+        let lower = name.to_ascii_lowercase();
+        if !(lower.starts_with("wb_") || lower.starts_with("waistband"))
+            || panel.vertices.is_empty()
+        {
+            continue;
+        }
+        let (lo, hi) = panel
+            .vertices
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v.x), hi.max(v.x))
+            });
+        length += hi - lo;
+        let r = rotation::euler_xyz_to_matrix(panel.rotation);
+        for v in &panel.vertices {
+            y_sum += rotation::apply(&r, [v.x, v.y, 0.0])[1] + panel.translation[1];
+            count += 1;
+        }
+    }
+    (count > 0).then(|| ((y_sum / count as f64) as f32, length as f32))
+}
+
+/// The body a pattern is draped on: the shipped body, or, when the pattern has a waistband
+/// shorter than the body's girth at the band's height allows ([`WAIST_FIT_SHARE`]), the
+/// shipped body with its waist taken in there to fit the band (a per-garment body fit: real
+/// scans come from bodies of many sizes, and a waistband is made for its wearer's waist).
+/// The girth is taken in from [`GIRTH_PROFILE`] at the band and widens back at
+/// [`WAIST_FIT_SLOPE`] above and below. Fitted bodies are built once per process for each
+/// band height (1 cm steps) and girth ([`WAIST_FIT_STEP`]).
+pub fn body_for(pattern: &Pattern, pose: BodyPose) -> &'static Body {
+    let shared = Body::shared(pose);
+    let Some((y, length)) = waistband_of(pattern) else {
+        return shared;
+    };
+    let y = y.round();
+    let base = girth_at(&shared.mesh, y);
+    let target = ((WAIST_FIT_SHARE * length) / WAIST_FIT_STEP).floor() * WAIST_FIT_STEP;
+    if base <= 0.0 || target >= base {
+        return shared;
+    }
+    type Key = (BodyPose, i32, i32);
+    type Slot = Arc<OnceLock<&'static Body>>;
+    static FITTED: OnceLock<Mutex<HashMap<Key, Slot>>> = OnceLock::new();
+    let slot = FITTED
+        .get_or_init(Default::default)
+        .lock()
+        .expect("fitted-body cache")
+        .entry((pose, y as i32, target as i32))
+        .or_default()
+        .clone();
+    slot.get_or_init(|| Box::leak(Box::new(waist_fitted(pose, y, target / base))))
+}
+
+/// The shipped body with its girth at height `y` scaled by `factor` (< 1) relative to
+/// [`GIRTH_PROFILE`], see [`body_for`].
+pub fn waist_fitted(pose: BodyPose, y: f32, factor: f32) -> Body {
+    let scale = move |h: f32| {
+        let reach = (h - y - WAIST_FIT_HALF_HEIGHT).max(0.0);
+        girth_scale(h) * (factor + WAIST_FIT_SLOPE * reach).min(1.0)
+    };
+    Body::from_mesh(aligned_mesh_with(pose, &scale), BODY_SDF_CELL)
 }
 
 /// The girth factor at height `y`, from [`GIRTH_PROFILE`].
@@ -152,8 +292,8 @@ pub fn girth_scale(y: f32) -> f32 {
 /// Reshape one point: the torso and legs scaled horizontally by [`girth_scale`]; past the
 /// shoulder joint the arm moved in with the shoulder and thinned about its axis, blended in
 /// over 6 cm.
-fn fit_girth(p: Vec3) -> Vec3 {
-    let s = girth_scale(p.y);
+fn fit_girth(p: Vec3, scale: &dyn Fn(f32) -> f32) -> Vec3 {
+    let s = scale(p.y);
     let torso = Vec3::new(p.x * s, p.y, GIRTH_CENTRE_Z + (p.z - GIRTH_CENTRE_Z) * s);
     let reach = p.x.abs() - SHOULDER_X;
     if reach <= -3.0 || p.y < ARM_AXIS.0 - 15.0 {
@@ -213,6 +353,36 @@ mod tests {
         assert_eq!(girth_scale(-100.0), 0.90);
         assert!((girth_scale(-12.5) - 0.82).abs() < 1e-6, "halfway -5..-20");
         assert!(girth_scale(-5.0) < girth_scale(-25.0));
+    }
+
+    #[test]
+    fn waistband_templates_get_a_waist_that_fits_their_band() {
+        let shared = aligned_mesh(BodyPose::TPose);
+        for name in ["wb_pants_straight", "skirt_waistband"] {
+            let t = pattern::templates::template(name).unwrap();
+            let (y, length) = waistband_of(&t).unwrap();
+            assert!((-16.0..2.0).contains(&y), "{name} band at {y}");
+            let base = girth_at(&shared, y.round());
+            assert!(base > length, "{name}: body {base} cm, band {length} cm");
+            let factor = (WAIST_FIT_SHARE * length) / base;
+            let scale = |h: f32| {
+                let reach = (h - y.round() - WAIST_FIT_HALF_HEIGHT).max(0.0);
+                girth_scale(h) * (factor + WAIST_FIT_SLOPE * reach).min(1.0)
+            };
+            let fitted = aligned_mesh_with(BodyPose::TPose, &scale);
+            let girth = girth_at(&fitted, y.round());
+            assert!(
+                (girth - WAIST_FIT_SHARE * length).abs() < 1.0,
+                "{name}: fitted waist {girth} cm for a {length} cm band"
+            );
+            let above = y.round() + WAIST_FIT_HALF_HEIGHT + (1.0 - factor) / WAIST_FIT_SLOPE + 1.0;
+            let (kept, was) = (girth_at(&fitted, above), girth_at(&shared, above));
+            assert!(
+                (kept - was).abs() < 0.5,
+                "{name}: {kept} cm at {above}, was {was}"
+            );
+        }
+        assert!(waistband_of(&pattern::templates::template("tee").unwrap()).is_none());
     }
 
     #[test]

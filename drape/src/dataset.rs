@@ -163,6 +163,10 @@ pub fn generate_item(
                 continue;
             }
         };
+        let body = match crate::body::waistband_of(&pattern) {
+            Some(_) => crate::body::body_for(&pattern, cfg.pose),
+            None => body,
+        };
         let start = Instant::now();
         let draped = match drape(&pattern, body, &cfg.drape) {
             Ok(d) => d,
@@ -207,6 +211,8 @@ pub fn generate_item(
                         "inside_share": q.inside_share, "max_strain": q.max_strain},
             "sim": {"sew_frames": draped.stats.sew_frames, "drape_frames": draped.stats.drape_frames,
                     "vertices": cloth.mesh.positions.len()},
+            "body_waist_cm": crate::body::waistband_of(&pattern)
+                .map(|(y, _)| crate::body::girth_at(&body.mesh, y.round())),
             "drape_ms": drape_ms, "rejected": rejected,
         });
         fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;

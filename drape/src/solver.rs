@@ -28,6 +28,8 @@ pub struct SimParams {
     /// Stretch compliance while draping.
     pub stretch_alpha: f32,
     /// Compression compliance (both phases): cloth buckles rather than resisting compression.
+    /// Gathered seams (a skirt twice its waistband's length) need it very soft: stiffer
+    /// compression (2) left the rows under the seam stretched beyond 10%.
     pub compress_alpha: f32,
     /// Bending compliance.
     pub bend_alpha: f32,
@@ -87,7 +89,7 @@ impl Default for SimParams {
             gravity: Vec3::new(0.0, -981.0, 0.0),
             sew_stretch_alpha: 0.5,
             stretch_alpha: 0.0,
-            compress_alpha: 2.0,
+            compress_alpha: 200.0,
             bend_alpha: 50.0,
             stitch_alpha: 0.0,
             close_frames: 30,

@@ -32,7 +32,7 @@ fn drape_writes_a_glb_and_png_and_reports_failed_checks() {
     assert_eq!(&bytes[..4], b"glTF");
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
 
-    let failed = dir.join("wb_pants.glb");
+    let fitted = dir.join("wb_pants.glb");
     let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
         .args([
             "drape",
@@ -41,13 +41,25 @@ fn drape_writes_a_glb_and_png_and_reports_failed_checks() {
             "4",
             "--glb",
         ])
+        .arg(&fitted)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "the body is fitted to the 52 cm waistband: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let failed = dir.join("tee_hood.glb");
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .args(["drape", &template("tee_hood"), "--edge", "4", "--glb"])
         .arg(&failed)
         .output()
         .unwrap();
     assert_eq!(
         out.status.code(),
         Some(1),
-        "the 52 cm waistband cannot close unstretched"
+        "the hood cannot be sewn past the chin"
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("fails the checks"));
     assert!(

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use drape::body::{Body, BodyPose};
+use drape::body::BodyPose;
 use drape::drape::{DrapeParams, drape};
 use drape::glb::write_glb;
 use drape::render::render_views;
@@ -48,12 +48,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
         BodyChoice::Tpose => BodyPose::TPose,
         BodyChoice::Apose => BodyPose::APose,
     };
-    let body = Body::load(pose);
+    let body = drape::body::body_for(&pattern, pose);
     let params = DrapeParams {
         edge: args.edge,
         ..DrapeParams::default()
     };
-    let draped = drape(&pattern, &body, &params).context("building the cloth")?;
+    let draped = drape(&pattern, body, &params).context("building the cloth")?;
     std::fs::write(&args.glb, write_glb(&draped.cloth))
         .with_context(|| format!("writing {}", args.glb.display()))?;
     if let Some(path) = &args.png {
