@@ -5,7 +5,7 @@ use std::process::Command;
 
 fn template(name: &str) -> String {
     format!(
-        "{}/../../shared/data/templates/{name}.json",
+        "{}/../pattern/data/templates/{name}.json",
         env!("CARGO_MANIFEST_DIR")
     )
 }

@@ -71,3 +71,17 @@ pub async fn wait_for_service_worker(client: &Client) {
     )
     .await;
 }
+
+/// The names of the page's Cache Storage caches.
+pub async fn cache_names(client: &Client) -> Vec<String> {
+    let value = wait_for_value(client, "return caches.keys();", Duration::from_secs(10)).await;
+    value
+        .as_array()
+        .map(|names| {
+            names
+                .iter()
+                .filter_map(|n| n.as_str().map(str::to_string))
+                .collect()
+        })
+        .unwrap_or_default()
+}

@@ -14,32 +14,29 @@ fn assert_correct_result(checksum: Option<f64>) {
     );
 }
 
-#[tokio::test]
-async fn with_webgpu_the_page_computes_on_webgpu() {
+/// Opens the app in `mode` and checks the backend it reports and its self-test result.
+async fn assert_page_computes_on(mode: ComputeMode, backend: &str, label: &str) {
     let server = StaticServer::start(&dist_dir());
-    let browser = Browser::launch(ComputeMode::WebGpu).await;
+    let browser = Browser::launch(mode).await;
     browser.client.goto(&server.url()).await.unwrap();
     let status = wait_for_compute_status(&browser.client).await;
     println!("page says: {}", status.text);
     assert_eq!(status.state, "ready", "{}", status.text);
-    assert_eq!(status.backend, "webgpu", "{}", status.text);
-    assert!(status.text.contains("WebGPU ("), "{}", status.text);
+    assert_eq!(status.backend, backend, "{}", status.text);
+    assert!(status.text.contains(label), "{}", status.text);
     assert_correct_result(status.checksum);
     browser.close().await;
 }
 
 #[tokio::test]
+async fn with_webgpu_the_page_computes_on_webgpu() {
+    // Debian's headless Chromium offers WebGPU through SwiftShader.
+    assert_page_computes_on(ComputeMode::WebGpu, "webgpu", "swiftshader").await;
+}
+
+#[tokio::test]
 async fn without_webgpu_the_page_falls_back_to_the_cpu() {
-    let server = StaticServer::start(&dist_dir());
-    let browser = Browser::launch(ComputeMode::Cpu).await;
-    browser.client.goto(&server.url()).await.unwrap();
-    let status = wait_for_compute_status(&browser.client).await;
-    println!("page says: {}", status.text);
-    assert_eq!(status.state, "ready", "{}", status.text);
-    assert_eq!(status.backend, "cpu", "{}", status.text);
-    assert!(status.text.contains("CPU"), "{}", status.text);
-    assert_correct_result(status.checksum);
-    browser.close().await;
+    assert_page_computes_on(ComputeMode::Cpu, "cpu", "CPU (flex)").await;
 }
 
 #[tokio::test]

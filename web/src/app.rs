@@ -31,6 +31,7 @@ fn ComputeStatus(startup: RwSignal<Startup>) -> impl IntoView {
                 data-state=state.state_name()
                 data-backend=state.backend_name()
                 data-checksum=state.checksum_text()
+                title=state.fallback_reason()
             >
                 {state.to_string()}
             </p>

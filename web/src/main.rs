@@ -1,5 +1,6 @@
 //! The PersonalTailor browser app: mounts the app shell and registers the service worker.
 
+mod adapter_info;
 mod app;
 mod offline;
 mod startup;

@@ -1,5 +1,6 @@
 //! Start-up: choose the compute device and prove it with the self-test.
 
+use crate::adapter_info::webgpu_adapter_description;
 use model::compute::{ComputeBackend, ComputeDevice, SelfTestReport, run_self_test, select_device};
 use std::fmt;
 
@@ -48,6 +49,24 @@ impl Startup {
         }
     }
 
+    /// Why the GPU was not used, for the status line's tooltip, or empty.
+    pub fn fallback_reason(&self) -> String {
+        match self {
+            Startup::Ready {
+                device:
+                    ComputeDevice {
+                        backend:
+                            ComputeBackend::Cpu {
+                                reason: Some(reason),
+                            },
+                        ..
+                    },
+                ..
+            } => reason.clone(),
+            _ => String::new(),
+        }
+    }
+
     /// The self-test checksum with enough digits to compare, or empty.
     pub fn checksum_text(&self) -> String {
         match self {
@@ -64,11 +83,8 @@ impl fmt::Display for Startup {
             Startup::Ready { device, report } => {
                 write!(f, "Computing on {}: self-test passed", device.backend)?;
                 write!(f, " (checksum {:.6}).", report.checksum)?;
-                if let ComputeBackend::Cpu {
-                    reason: Some(reason),
-                } = &device.backend
-                {
-                    write!(f, " WebGPU unavailable: {reason}.")?;
+                if let ComputeBackend::Cpu { reason: Some(_) } = &device.backend {
+                    write!(f, " This browser offers no usable WebGPU adapter.")?;
                 }
                 Ok(())
             }
@@ -79,7 +95,12 @@ impl fmt::Display for Startup {
 
 /// Chooses the device, runs the self-test on it and falls back to the CPU if the GPU fails it.
 pub async fn start_compute() -> Startup {
-    let chosen = select_device().await;
+    let mut chosen = select_device().await;
+    if let ComputeBackend::Gpu { adapter } = &mut chosen.backend
+        && let Some(description) = webgpu_adapter_description().await
+    {
+        *adapter = description;
+    }
     match test_device(chosen).await {
         Ok(ready) => ready,
         Err((ComputeBackend::Gpu { adapter }, message)) => {
@@ -125,6 +146,8 @@ mod tests {
         };
         assert!((report.checksum - reference_checksum()).abs() < 1e-3);
         assert_eq!(startup.state_name(), "ready");
+        // web/webdriver.json starts Chromium with --enable-unsafe-webgpu (SwiftShader).
+        assert_eq!(startup.backend_name(), "webgpu", "{startup}");
     }
 
     #[wasm_bindgen_test]
