@@ -4,6 +4,8 @@ set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="$HOME/.cargo/bin:$PATH"
+# One build cache per machine, outside any checkout, so that every clone builds warm.
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/personaltailor/target}"
 TRUNK_VERSION="0.21.14"
 
 say() { printf '\033[1m==> %s\033[0m\n' "$*"; }
