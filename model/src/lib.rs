@@ -6,6 +6,7 @@ pub mod batch;
 pub mod compute;
 
 pub mod confidence_head;
+pub mod dataset;
 pub mod fusion;
 pub mod global_encoder;
 pub mod local_encoder;

@@ -1,0 +1,122 @@
+//! The dataset loader on two real items written by `tailor datagen --per-type 1 --seed 7
+//! --types tee skirt_2_panels` (scan.bin left out to keep the fixture small).
+
+use std::path::{Path, PathBuf};
+
+use burn::tensor::Device;
+use model::SLOT_COUNT;
+use model::batch::Batch;
+use model::dataset::{LoadError, load_example};
+use model::network::PersonalTailorConfig;
+
+fn item(garment: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/dataset")
+        .join(garment)
+        .join("00000")
+}
+
+fn present(presence: &[bool]) -> Vec<usize> {
+    (0..SLOT_COUNT).filter(|&s| presence[s]).collect()
+}
+
+#[test]
+fn a_tee_loads_with_the_configured_shapes() {
+    let config = PersonalTailorConfig::tiny();
+    let example = load_example(&item("tee"), &config).expect("the fixture loads");
+    assert_eq!(example.points.len(), config.points * 3);
+    let radius = example
+        .points
+        .chunks_exact(3)
+        .map(|p| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt())
+        .fold(0.0f32, f32::max);
+    assert!((radius - 1.0).abs() < 1e-5, "{radius}");
+    // meta.json: panels back, front, lbsleeve, lfsleeve, rbsleeve, rfsleeve; slots 2 0 4 3 6 5.
+    assert_eq!(present(&example.presence), vec![0, 2, 3, 4, 5, 6]);
+    assert_eq!(example.active, example.presence);
+    assert!(example.sketches.is_none() && example.outline.is_none());
+    let side = config.mask_size;
+    assert_eq!(example.masks.len(), 6 * config.mask_channels * side * side);
+    assert!(example.masks.iter().all(|v| (0.0..=1.0).contains(v)));
+    for panel in example
+        .masks
+        .chunks_exact(config.mask_channels * side * side)
+    {
+        let fill: f32 = panel[..side * side].iter().sum();
+        assert!(fill > 1.0, "every present panel has some fill");
+        let peak = panel[side * side..].iter().fold(0.0f32, |a, &b| a.max(b));
+        assert!(peak > 0.9, "corner peaks survive max-pooling: {peak}");
+    }
+    for slot in 0..SLOT_COUNT {
+        let q = &example.rotations[slot * 4..slot * 4 + 4];
+        let norm: f32 = q.iter().map(|v| v * v).sum();
+        assert!((norm - 1.0).abs() < 1e-5);
+        let t = &example.translations[slot * 3..slot * 3 + 3];
+        assert!(t.iter().all(|v| v.abs() < 1.5), "slot {slot}: {t:?}");
+    }
+    // The back (slot 2) has rotation (180, 0, 180): a half turn about y; it sits behind the
+    // front (slot 0) along z.
+    let back = &example.rotations[8..12];
+    assert!((back[1].abs() - 1.0).abs() < 1e-5, "{back:?}");
+    assert!(example.translations[2 * 3 + 2] < example.translations[2]);
+    // Left sleeves (x > 0 in the templates) sit on the other side from the right ones.
+    assert!(example.translations[4 * 3] > 0.0 && example.translations[6 * 3] < 0.0);
+    assert_eq!(
+        example,
+        load_example(&item("tee"), &config).unwrap(),
+        "loading is deterministic"
+    );
+}
+
+#[test]
+fn full_size_masks_and_a_batch_of_two_items() {
+    let config = PersonalTailorConfig::tiny();
+    let full = PersonalTailorConfig::new().with_points(300);
+    let skirt = load_example(&item("skirt_2_panels"), &full).expect("the fixture loads");
+    assert_eq!(present(&skirt.presence), vec![9, 10]);
+    assert_eq!(skirt.masks.len(), 2 * 2 * 128 * 128);
+    let examples = [
+        load_example(&item("tee"), &config).unwrap(),
+        load_example(&item("skirt_2_panels"), &config).unwrap(),
+    ];
+    let batch = Batch::from_examples(&examples, &config, &Device::flex());
+    assert_eq!(batch.points.dims(), [2, config.points, 3]);
+    let masks = batch.masks.expect("both items have panels");
+    assert_eq!(masks.masks.dims(), [8, 2, 16, 16]);
+    assert!(batch.outlines.is_none());
+}
+
+#[test]
+fn a_missing_item_is_an_io_error() {
+    let config = PersonalTailorConfig::tiny();
+    let error = load_example(&item("nope"), &config).unwrap_err();
+    assert!(matches!(error, LoadError::Io(..)), "{error}");
+}
+
+#[test]
+fn translations_are_the_bounding_box_centres_in_3d() {
+    // The pattern crate's `panel.point_3d(panel.bounding_box().center())` for these items.
+    let expected = [
+        ("tee", 2, [0.176_666_7, -17.869_425, -15.51]),
+        ("tee", 0, [0.176_666_7, -17.855_075, 18.76]),
+        ("tee", 4, [34.471_89, 5.307_611, -11.721_142]),
+        ("tee", 5, [-35.405_22, 5.307_611, 12.133_333]),
+        ("skirt_2_panels", 10, [-0.176_666_7, -35.459_26, -15.51]),
+    ];
+    let config = PersonalTailorConfig::tiny();
+    for (garment, slot, centre) in expected {
+        let example = load_example(&item(garment), &config).unwrap();
+        let bytes = std::fs::read(item(garment).join("points.bin")).unwrap();
+        let points = model::dataset::decode_points(&bytes).unwrap();
+        let cloud = model::dataset::resample_points(&points.positions, config.points);
+        let normalization = model::normalize::Normalization::fit(&cloud);
+        let t = &example.translations[slot * 3..slot * 3 + 3];
+        let back = normalization.point_to_scan([t[0], t[1], t[2]]);
+        for axis in 0..3 {
+            assert!(
+                (back[axis] - centre[axis]).abs() < 0.05,
+                "{garment} slot {slot}: {back:?} vs {centre:?}"
+            );
+        }
+    }
+}
