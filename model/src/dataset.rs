@@ -20,7 +20,14 @@
 //! - translations: the 3D position of each panel's 2D bounding-box centre (`R·[cx, cy, 0] + t`),
 //!   in the unit frame: masks are centred on that box (the pattern crate's canonical frame), so a
 //!   vectorized mask placed there lands where the panel was;
-//! - outlines and stitches: not yet (`None`).
+//! - outlines: each present panel's edge loop in the file's order (datagen normalizes loops:
+//!   counter-clockwise from the lower-left vertex), the first `config.max_edges` edges, each its
+//!   edge vector in the unit frame's scale and its curvature as Korosteleva's relative quadratic
+//!   control point `(u, v)`: `(0.5, 0)` for a straight edge; a cubic by its degree-reduced
+//!   quadratic (control `(3(c₁ + c₂) − (a + b)) / 4`), a circular arc by the quadratic whose
+//!   midpoint is the arc's apex; longer loops are cut at `max_edges`;
+//! - stitches: the pattern's stitches between edges of present slots within `max_edges`, as
+//!   flat indices `slot × max_edges + edge`.
 
 use std::fmt;
 use std::fs;
@@ -29,7 +36,7 @@ use std::path::{Path, PathBuf};
 use serde_json::Value;
 
 use crate::SLOT_COUNT;
-use crate::batch::TrainingExample;
+use crate::batch::{ExampleOutline, TrainingExample};
 use crate::network::PersonalTailorConfig;
 use crate::normalize::Normalization;
 
@@ -335,6 +342,72 @@ fn edge_samples(a: [f64; 2], b: [f64; 2], curvature: Option<&Value>) -> Option<V
     }
 }
 
+/// An edge's relative quadratic control point `(u, v)` (see the module docs).
+fn relative_control(a: [f64; 2], b: [f64; 2], curvature: Option<&Value>) -> Option<[f64; 2]> {
+    let Some(curvature) = curvature else {
+        return Some([0.5, 0.0]);
+    };
+    if let Some(control) = pair(curvature) {
+        return Some(control);
+    }
+    let params = curvature.get("params")?.as_array()?;
+    match curvature.get("type")?.as_str()? {
+        "quadratic" => pair(params.first()?),
+        "cubic" => {
+            let (c1, c2) = (pair(params.first()?)?, pair(params.get(1)?)?);
+            Some([
+                (3.0 * (c1[0] + c2[0]) - 1.0) / 4.0,
+                3.0 * (c1[1] + c2[1]) / 4.0,
+            ])
+        }
+        "circle" => {
+            let radius = params.first()?.as_f64()?.abs();
+            let large = params.get(1)?.as_f64()? != 0.0;
+            let right = params.get(2)?.as_f64()? != 0.0;
+            let chord = (b[0] - a[0]).hypot(b[1] - a[1]);
+            if chord <= 0.0 {
+                return Some([0.5, 0.0]);
+            }
+            let radius = radius.max(chord / 2.0);
+            let depth = (radius * radius - chord * chord / 4.0).max(0.0).sqrt();
+            let sagitta = if large {
+                radius + depth
+            } else {
+                radius - depth
+            };
+            let side = if right { -1.0 } else { 1.0 };
+            // The quadratic's midpoint (a + 2q + b) / 4 on the apex: v = 2 · sagitta / chord.
+            Some([0.5, side * 2.0 * sagitta / chord])
+        }
+        _ => None,
+    }
+}
+
+/// A panel's first `max_edges` edges as `(dx, dy, u, v)`, the edge vector in cm.
+fn panel_edges(panel: &Value, scale: f64, max_edges: usize) -> Option<Vec<[f64; 4]>> {
+    let vertices: Vec<[f64; 2]> = panel
+        .get("vertices")?
+        .as_array()?
+        .iter()
+        .map(|v| pair(v).map(|p| p.map(|x| x * scale)))
+        .collect::<Option<_>>()?;
+    panel
+        .get("edges")?
+        .as_array()?
+        .iter()
+        .take(max_edges)
+        .map(|edge| {
+            let ends = edge.get("endpoints")?.as_array()?;
+            let index = |i: usize| -> Option<[f64; 2]> {
+                vertices.get(ends.get(i)?.as_u64()? as usize).copied()
+            };
+            let (a, b) = (index(0)?, index(1)?);
+            let [u, v] = relative_control(a, b, edge.get("curvature"))?;
+            Some([b[0] - a[0], b[1] - a[1], u, v])
+        })
+        .collect()
+}
+
 /// The centre of a panel's 2D bounding box (cm, panel coordinates), curves included.
 fn bounding_box_centre(panel: &Value, scale: f64) -> Option<[f64; 2]> {
     let vertices: Vec<[f64; 2]> = panel
@@ -442,6 +515,10 @@ pub fn load_example(
         rotations[slot * 4 + 3] = 1.0;
     }
     let mut translations = vec![0.0; SLOT_COUNT * 3];
+    let max_edges = config.max_edges;
+    let mut edges = vec![0.0f32; SLOT_COUNT * max_edges * 4];
+    let mut edge_mask = vec![false; SLOT_COUNT * max_edges];
+    let mut slot_of: Vec<(&str, usize)> = Vec::new();
     for mask in &masks.panels {
         let slot = mask.slot as usize;
         if slot >= SLOT_COUNT || presence[slot] {
@@ -468,12 +545,43 @@ pub fn load_example(
         let position: [f32; 3] = [0, 1, 2].map(|i| {
             (matrix[i][0] * centre[0] + matrix[i][1] * centre[1] + translation[i] * scale) as f32
         });
+        let loop_edges = panel_edges(panel, scale, max_edges)
+            .ok_or_else(|| format(format!("panel {name}: bad edges")))?;
+        for (edge, values) in loop_edges.iter().enumerate() {
+            let at = (slot * max_edges + edge) * 4;
+            edges[at] = (values[0] / f64::from(normalization.scale)) as f32;
+            edges[at + 1] = (values[1] / f64::from(normalization.scale)) as f32;
+            edges[at + 2] = values[2] as f32;
+            edges[at + 3] = values[3] as f32;
+            edge_mask[slot * max_edges + edge] = true;
+        }
+        slot_of.push((name, slot));
         presence[slot] = true;
         rotations[slot * 4..slot * 4 + 4].copy_from_slice(&euler_xyz_to_quaternion(rotation));
         translations[slot * 3..slot * 3 + 3]
             .copy_from_slice(&normalization.point_to_unit(position));
         slot_masks[slot] = Some(resample_mask(&mask.values, channels, masks.height, side));
     }
+    let flat = |side: &Value| -> Option<usize> {
+        let name = side.get("panel")?.as_str()?;
+        let edge = side.get("edge")?.as_u64()? as usize;
+        let &(_, slot) = slot_of.iter().find(|(n, _)| *n == name)?;
+        (edge < max_edges).then_some(slot * max_edges + edge)
+    };
+    let stitches = pattern
+        .get("pattern")
+        .and_then(|p| p.get("stitches"))
+        .and_then(Value::as_array)
+        .map(|list| {
+            list.iter()
+                .filter_map(|stitch| {
+                    let sides = stitch.as_array()?;
+                    (sides.len() == 2).then_some(())?;
+                    Some((flat(&sides[0])?, flat(&sides[1])?))
+                })
+                .collect()
+        })
+        .unwrap_or_default();
     Ok(TrainingExample {
         points: unit,
         presence: presence.clone(),
@@ -483,7 +591,11 @@ pub fn load_example(
         masks: slot_masks.into_iter().flatten().flatten().collect(),
         rotations,
         translations,
-        outline: None,
+        outline: Some(ExampleOutline {
+            edges,
+            edge_mask,
+            stitches,
+        }),
     })
 }
 
@@ -532,6 +644,26 @@ mod tests {
         let points: Vec<f32> = (0..12).map(|v| v as f32).collect();
         assert_eq!(resample_points(&points, 2), vec![0., 1., 2., 6., 7., 8.]);
         assert_eq!(resample_points(&points, 5)[12..], [0., 1., 2.]);
+    }
+
+    #[test]
+    fn curves_become_relative_quadratic_controls() {
+        let (a, b) = ([-1.0, 0.0], [1.0, 0.0]);
+        assert_eq!(relative_control(a, b, None), Some([0.5, 0.0]));
+        let list = serde_json::json!([0.3, 0.2]);
+        assert_eq!(relative_control(a, b, Some(&list)), Some([0.3, 0.2]));
+        // A half circle to the right: apex 1 below the chord of 2, so v = -2 · 1 / 2.
+        let arc = serde_json::json!({"type": "circle", "params": [1.0, 0, 1]});
+        let [u, v] = relative_control(a, b, Some(&arc)).unwrap();
+        assert!((u - 0.5).abs() < 1e-12 && (v + 1.0).abs() < 1e-9);
+        // A cubic that is an elevated quadratic of control (0.5, 0.3) comes back to it.
+        let cubic =
+            serde_json::json!({"type": "cubic", "params": [[1.0 / 3.0, 0.2], [2.0 / 3.0, 0.2]]});
+        let [u, v] = relative_control(a, b, Some(&cubic)).unwrap();
+        assert!(
+            (u - 0.5).abs() < 1e-12 && (v - 0.3).abs() < 1e-12,
+            "{u} {v}"
+        );
     }
 
     #[test]

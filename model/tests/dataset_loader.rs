@@ -34,7 +34,7 @@ fn a_tee_loads_with_the_configured_shapes() {
     // meta.json: panels back, front, lbsleeve, lfsleeve, rbsleeve, rfsleeve; slots 2 0 4 3 6 5.
     assert_eq!(present(&example.presence), vec![0, 2, 3, 4, 5, 6]);
     assert_eq!(example.active, example.presence);
-    assert!(example.sketches.is_none() && example.outline.is_none());
+    assert!(example.sketches.is_none());
     let side = config.mask_size;
     assert_eq!(example.masks.len(), 6 * config.mask_channels * side * side);
     assert!(example.masks.iter().all(|v| (0.0..=1.0).contains(v)));
@@ -83,7 +83,58 @@ fn full_size_masks_and_a_batch_of_two_items() {
     assert_eq!(batch.points.dims(), [2, config.points, 3]);
     let masks = batch.masks.expect("both items have panels");
     assert_eq!(masks.masks.dims(), [8, 2, 16, 16]);
-    assert!(batch.outlines.is_none());
+    let outlines = batch.outlines.expect("loaded items have outlines");
+    assert_eq!(outlines.edges.dims(), [2, SLOT_COUNT, config.max_edges, 4]);
+}
+
+#[test]
+fn outlines_and_stitches_come_from_the_pattern() {
+    let config = PersonalTailorConfig::tiny().with_max_edges(14);
+    let example = load_example(&item("tee"), &config).unwrap();
+    let outline = example.outline.as_ref().expect("the tee has outlines");
+    let e = config.max_edges;
+    let count = |slot: usize| {
+        outline.edge_mask[slot * e..(slot + 1) * e]
+            .iter()
+            .filter(|m| **m)
+            .count()
+    };
+    // back 8, front 9, sleeves 4 edges each; no other slot has any.
+    assert_eq!(
+        [count(2), count(0), count(3), count(4), count(5), count(6)],
+        [8, 9, 4, 4, 4, 4]
+    );
+    assert_eq!(outline.edge_mask.iter().filter(|m| **m).count(), 33);
+    // Every loop closes: its edge vectors sum to zero.
+    for slot in [0, 2, 3, 4, 5, 6] {
+        let mut sum = [0.0f32; 2];
+        for edge in 0..count(slot) {
+            let at = (slot * e + edge) * 4;
+            sum[0] += outline.edges[at];
+            sum[1] += outline.edges[at + 1];
+        }
+        assert!(
+            sum[0].abs() < 1e-4 && sum[1].abs() < 1e-4,
+            "slot {slot}: {sum:?}"
+        );
+    }
+    // All 12 stitches of the tee join edges of present slots, each edge at most once.
+    assert_eq!(outline.stitches.len(), 12);
+    let mut ends: Vec<usize> = outline.stitches.iter().flat_map(|&(a, b)| [a, b]).collect();
+    assert!(ends.iter().all(|&i| outline.edge_mask[i]));
+    ends.sort_unstable();
+    ends.dedup();
+    assert_eq!(ends.len(), 24);
+    // With fewer edges per loop, the cut edges and their stitches are left out.
+    let short = load_example(&item("tee"), &PersonalTailorConfig::tiny()).unwrap();
+    let short = short.outline.unwrap();
+    assert!(short.stitches.len() < 12);
+    assert!(
+        short
+            .stitches
+            .iter()
+            .all(|&(a, b)| short.edge_mask[a] && short.edge_mask[b])
+    );
 }
 
 #[test]
