@@ -466,6 +466,31 @@ fn resample_mask(values: &[f32], channels: usize, from: usize, to: usize) -> Vec
     out
 }
 
+/// The item folders of split `name` (`train`, `valid`, `test_seen`, `test_unseen`) of the
+/// dataset in `data_dir`, from `splits/<name>.txt` (one folder relative to `data_dir` a line).
+pub fn split_items(data_dir: &Path, name: &str) -> Result<Vec<PathBuf>, LoadError> {
+    let path = data_dir.join("splits").join(format!("{name}.txt"));
+    let text = fs::read_to_string(&path).map_err(|e| LoadError::Io(path, e))?;
+    Ok(text
+        .lines()
+        .map(str::trim)
+        .filter(|line| !line.is_empty())
+        .map(|line| data_dir.join(line))
+        .collect())
+}
+
+/// Every item of split `name` of the dataset in `data_dir`, loaded by [`load_example`].
+pub fn load_split(
+    data_dir: &Path,
+    name: &str,
+    config: &PersonalTailorConfig,
+) -> Result<Vec<TrainingExample>, LoadError> {
+    split_items(data_dir, name)?
+        .iter()
+        .map(|dir| load_example(dir, config))
+        .collect()
+}
+
 /// Loads the dataset item in `item_dir` as a training example for a network of `config`; see
 /// the module docs for what each part holds.
 pub fn load_example(

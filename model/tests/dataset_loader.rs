@@ -1,12 +1,13 @@
-//! The dataset loader on two real items written by `tailor datagen --per-type 1 --seed 7
-//! --types tee skirt_2_panels` (scan.bin left out to keep the fixture small).
+//! The dataset loader on two real items, with the run's manifest and splits, written by
+//! `tailor datagen --per-type 1 --seed 7 --types tee skirt_2_panels` (scan.bin left out to
+//! keep the fixture small).
 
 use std::path::{Path, PathBuf};
 
 use burn::tensor::Device;
 use model::SLOT_COUNT;
 use model::batch::Batch;
-use model::dataset::{LoadError, load_example};
+use model::dataset::{LoadError, load_example, load_split, split_items};
 use model::network::PersonalTailorConfig;
 
 fn item(garment: &str) -> PathBuf {
@@ -170,4 +171,15 @@ fn translations_are_the_bounding_box_centres_in_3d() {
             );
         }
     }
+}
+
+#[test]
+fn splits_list_their_items() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/dataset");
+    assert_eq!(split_items(&root, "valid").unwrap(), vec![item("tee")]);
+    assert!(split_items(&root, "train").unwrap().is_empty());
+    let seen = load_split(&root, "test_seen", &PersonalTailorConfig::tiny()).unwrap();
+    assert_eq!(seen.len(), 1);
+    assert_eq!(present(&seen[0].presence), vec![9, 10]);
+    assert!(matches!(split_items(&root, "nope"), Err(LoadError::Io(..))));
 }
