@@ -100,11 +100,10 @@ mod tests {
     use crate::mask::{CANONICAL_FRAME, rasterize};
     use crate::panel::Panel;
 
-    #[test]
-    fn a_square_has_its_four_corners_in_place() {
+    /// Rasterizes the polygon `truth` and checks that each vertex is found within 0.01 px.
+    fn assert_corners_recovered(truth: [(f64, f64); 4]) {
         let s = CANONICAL_FRAME.cm_per_pixel;
-        let truth = [(-20.3, -20.3), (20.3, -20.3), (20.3, 20.3), (-20.3, 20.3)]
-            .map(|(x, y)| Point::new(x, y));
+        let truth = truth.map(|(x, y)| Point::new(x, y));
         let found = find_corners(&rasterize(&Panel::polygon(truth.to_vec())));
         assert_eq!(found.len(), 4);
         for t in truth {
@@ -114,6 +113,11 @@ mod tests {
                 .fold(f64::INFINITY, f64::min);
             assert!(nearest < 0.01 * s, "{t:?}: {nearest}");
         }
+    }
+
+    #[test]
+    fn a_square_has_its_four_corners_in_place() {
+        assert_corners_recovered([(-20.3, -20.3), (20.3, -20.3), (20.3, 20.3), (-20.3, 20.3)]);
     }
 
     #[test]
@@ -129,18 +133,7 @@ mod tests {
 
     #[test]
     fn two_close_vertices_keep_their_positions() {
-        let s = CANONICAL_FRAME.cm_per_pixel;
         // Two vertices 2.2 pixels apart on the short side of a long thin quadrilateral.
-        let truth = [(-30.0, -1.45), (30.0, -1.45), (30.0, 1.46), (-29.7, 1.46)]
-            .map(|(x, y)| Point::new(x, y));
-        let found = find_corners(&rasterize(&Panel::polygon(truth.to_vec())));
-        assert_eq!(found.len(), 4);
-        for t in truth {
-            let nearest = found
-                .iter()
-                .map(|p| (*p - t).hypot())
-                .fold(f64::INFINITY, f64::min);
-            assert!(nearest < 0.01 * s, "{t:?}: {nearest}");
-        }
+        assert_corners_recovered([(-30.0, -1.45), (30.0, -1.45), (30.0, 1.46), (-29.7, 1.46)]);
     }
 }
