@@ -383,14 +383,19 @@ fn relative_control(a: [f64; 2], b: [f64; 2], curvature: Option<&Value>) -> Opti
     }
 }
 
-/// A panel's first `max_edges` edges as `(dx, dy, u, v)`, the edge vector in cm.
-fn panel_edges(panel: &Value, scale: f64, max_edges: usize) -> Option<Vec<[f64; 4]>> {
-    let vertices: Vec<[f64; 2]> = panel
+/// A panel's vertices in cm.
+fn panel_vertices(panel: &Value, scale: f64) -> Option<Vec<[f64; 2]>> {
+    panel
         .get("vertices")?
         .as_array()?
         .iter()
         .map(|v| pair(v).map(|p| p.map(|x| x * scale)))
-        .collect::<Option<_>>()?;
+        .collect()
+}
+
+/// A panel's first `max_edges` edges as `(dx, dy, u, v)`, the edge vector in cm.
+fn panel_edges(panel: &Value, scale: f64, max_edges: usize) -> Option<Vec<[f64; 4]>> {
+    let vertices = panel_vertices(panel, scale)?;
     panel
         .get("edges")?
         .as_array()?
@@ -410,12 +415,7 @@ fn panel_edges(panel: &Value, scale: f64, max_edges: usize) -> Option<Vec<[f64; 
 
 /// The centre of a panel's 2D bounding box (cm, panel coordinates), curves included.
 fn bounding_box_centre(panel: &Value, scale: f64) -> Option<[f64; 2]> {
-    let vertices: Vec<[f64; 2]> = panel
-        .get("vertices")?
-        .as_array()?
-        .iter()
-        .map(|v| pair(v).map(|p| p.map(|x| x * scale)))
-        .collect::<Option<_>>()?;
+    let vertices = panel_vertices(panel, scale)?;
     let mut low = [f64::INFINITY; 2];
     let mut high = [f64::NEG_INFINITY; 2];
     for edge in panel.get("edges")?.as_array()? {
