@@ -1,7 +1,9 @@
 //! Placing a pattern's panels side by side on one sheet.
 
-use kurbo::{Rect, Vec2};
+use kurbo::{Point, Rect, Vec2};
 
+use super::seam::seam_allowance_outline;
+use crate::panel::Panel;
 use crate::pattern::Pattern;
 
 /// Space (cm) between neighbouring panels and around the sheet.
@@ -16,14 +18,19 @@ pub struct LaidOutPanel {
     pub offset: Vec2,
 }
 
-/// Panels in order left to right, bottoms aligned, each box grown by `margin` cm
-/// (the seam allowance); returns the places and the sheet's extent (cm, y up, from the origin).
+/// Panels in order left to right, bottoms aligned, each spaced by the box of its cut line
+/// (the outline grown by a seam allowance of `margin` cm); returns the places and the sheet's
+/// extent (cm, y up, from the origin). Panels that cannot be drawn (see [`is_drawable`]) are left out.
 pub fn lay_out(pattern: &Pattern, margin: f64) -> (Vec<LaidOutPanel>, Rect) {
     let mut x = GAP_CM;
     let mut height: f64 = 0.0;
     let mut placed = Vec::new();
     for name in pattern.ordered_panel_names() {
-        let bbox = pattern.panels[name].bounding_box().inflate(margin, margin);
+        let panel = &pattern.panels[name];
+        if !is_drawable(panel) {
+            continue;
+        }
+        let bbox = cut_box(panel, margin);
         placed.push(LaidOutPanel {
             name: name.to_string(),
             offset: Vec2::new(x - bbox.x0, GAP_CM - bbox.y0),
@@ -37,24 +44,60 @@ pub fn lay_out(pattern: &Pattern, margin: f64) -> (Vec<LaidOutPanel>, Rect) {
     )
 }
 
+/// Whether a panel has a loop of edges between existing vertices at finite coordinates.
+pub fn is_drawable(panel: &Panel) -> bool {
+    !panel.edges.is_empty()
+        && panel
+            .vertices
+            .iter()
+            .all(|p| p.x.is_finite() && p.y.is_finite())
+        && panel
+            .edges
+            .iter()
+            .all(|e| e.endpoints.iter().all(|&i| i < panel.vertices.len()))
+}
+
+/// The bounding box of the panel's cut line for a seam allowance of `margin` cm.
+fn cut_box(panel: &Panel, margin: f64) -> Rect {
+    let cut = seam_allowance_outline(panel, margin);
+    let mut points = cut.iter();
+    let first = points.next().copied().unwrap_or(Point::ZERO);
+    points.fold(Rect::from_points(first, first), |r, p| r.union_pt(*p))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::templates::template;
+    use crate::templates::{TEMPLATES, template};
 
     #[test]
-    fn laid_out_panels_do_not_overlap_and_fit_the_sheet() {
-        let t = template("tee").unwrap();
-        let (placed, sheet) = lay_out(&t, 1.0);
-        let boxes: Vec<Rect> = placed
-            .iter()
-            .map(|p| t.panels[&p.name].bounding_box().inflate(1.0, 1.0) + p.offset)
-            .collect();
-        for (i, a) in boxes.iter().enumerate() {
-            assert!(sheet.contains(a.origin()) && a.x1 <= sheet.x1 && a.y1 <= sheet.y1);
-            for b in &boxes[i + 1..] {
-                assert!(a.intersect(*b).area() <= 0.0);
+    fn laid_out_cut_lines_do_not_overlap_and_fit_the_sheet() {
+        for (name, _) in TEMPLATES {
+            let t = template(name).unwrap();
+            let (placed, sheet) = lay_out(&t, 1.5);
+            assert_eq!(placed.len(), t.panels.len());
+            let boxes: Vec<Rect> = placed
+                .iter()
+                .map(|p| cut_box(&t.panels[&p.name], 1.5) + p.offset)
+                .collect();
+            for (i, a) in boxes.iter().enumerate() {
+                assert!(sheet.contains(a.origin()) && a.x1 <= sheet.x1 && a.y1 <= sheet.y1);
+                assert!(a.contains(
+                    t.panels[&placed[i].name].bounding_box().center() + placed[i].offset
+                ));
+                for b in &boxes[i + 1..] {
+                    assert!(a.intersect(*b).area() <= 0.0, "{name}");
+                }
             }
         }
+    }
+
+    #[test]
+    fn panels_with_missing_vertices_are_left_out() {
+        let mut t = template("skirt_2_panels").unwrap();
+        t.panels.get_mut("front").unwrap().edges[0].endpoints[1] = 99;
+        let (placed, _) = lay_out(&t, 1.0);
+        assert_eq!(placed.len(), 1);
+        assert_eq!(placed[0].name, "back");
     }
 }

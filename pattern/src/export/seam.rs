@@ -7,11 +7,24 @@ use crate::panel::Panel;
 /// The default seam allowance in cm.
 pub const DEFAULT_SEAM_ALLOWANCE_CM: f64 = 1.0;
 
+/// The widest seam allowance an export draws, in cm.
+pub const MAX_SEAM_ALLOWANCE_CM: f64 = 10.0;
+
 /// Flattening tolerance (cm) of the sewing line before offsetting.
 const FLATTEN_CM: f64 = 0.02;
 
 /// A mitre longer than this many widths is cut off square (two points).
 const MITRE_LIMIT: f64 = 4.0;
+
+/// A requested seam allowance made usable: negative or not-a-number gives none, and it is
+/// capped at [`MAX_SEAM_ALLOWANCE_CM`].
+pub fn usable_seam_allowance(cm: f64) -> f64 {
+    if cm > 0.0 {
+        cm.min(MAX_SEAM_ALLOWANCE_CM)
+    } else {
+        0.0
+    }
+}
 
 /// The outline offset outwards by `width` cm, as a closed polygon in panel coordinates.
 pub fn seam_allowance_outline(panel: &Panel, width: f64) -> Vec<Point> {
@@ -47,6 +60,14 @@ pub fn seam_allowance_outline(panel: &Panel, width: f64) -> Vec<Point> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn unusable_allowances_become_none_or_the_cap() {
+        assert_eq!(usable_seam_allowance(f64::NAN), 0.0);
+        assert_eq!(usable_seam_allowance(-1.0), 0.0);
+        assert_eq!(usable_seam_allowance(1e9), MAX_SEAM_ALLOWANCE_CM);
+        assert_eq!(usable_seam_allowance(1.5), 1.5);
+    }
 
     #[test]
     fn square_allowance_has_mitred_corners() {

@@ -4,7 +4,8 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use pattern::export::{DEFAULT_SEAM_ALLOWANCE_CM, dxf::to_dxf, svg::to_svg};
+use pattern::export::svg::{SvgOptions, to_svg};
+use pattern::export::{DEFAULT_SEAM_ALLOWANCE_CM, Units, dxf::to_dxf};
 
 /// Arguments of `tailor render`.
 #[derive(clap::Args)]
@@ -25,7 +26,11 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
     let pattern = super::read_pattern(&args.pattern)?;
-    std::fs::write(&args.svg, to_svg(&pattern, args.seam_allowance))
+    let options = SvgOptions {
+        seam_allowance_cm: args.seam_allowance,
+        units: Units::Cm,
+    };
+    std::fs::write(&args.svg, to_svg(&pattern, &options))
         .with_context(|| format!("writing {}", args.svg.display()))?;
     if let Some(path) = &args.dxf {
         std::fs::write(path, to_dxf(&pattern, args.seam_allowance))
