@@ -1,0 +1,21 @@
+//! A user's design: the predicted pattern and its edit history, prompt interpretation and share links.
+
+pub mod document;
+pub mod edit;
+pub mod garment;
+pub mod history;
+pub mod instruction;
+pub mod interpret;
+pub mod limits;
+pub mod link;
+pub mod operation;
+mod vocabulary;
+mod words;
+
+pub use document::{DESIGN_VERSION, Design};
+pub use edit::Edit;
+pub use history::History;
+pub use instruction::{Instruction, SlotState};
+pub use interpret::{Interpretation, interpret};
+pub use link::{LinkError, decode, encode};
+pub use operation::SlotOperation;
