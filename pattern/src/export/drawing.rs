@@ -3,7 +3,7 @@
 
 use kurbo::{Affine, BezPath, ParamCurve, Point, Rect, Vec2};
 
-use super::layout::lay_out;
+use super::layout::{LaidOutPanel, is_drawable, lay_out};
 use super::seam::{seam_allowance_outline, usable_seam_allowance};
 use super::units::Units;
 use crate::panel::Panel;
@@ -142,18 +142,32 @@ pub struct Drawing {
 pub fn draw(pattern: &Pattern, seam_allowance_cm: f64, units: Units) -> Drawing {
     let allowance = usable_seam_allowance(seam_allowance_cm);
     let (placed, extent) = lay_out(pattern, allowance);
+    draw_placed(pattern, &placed, extent, allowance, units)
+}
+
+/// Draws `pattern` as already laid out (`placed` on a sheet of `extent`, made for a seam
+/// allowance of `seam_allowance_cm`); places naming no drawable panel are left out.
+pub fn draw_placed(
+    pattern: &Pattern,
+    placed: &[LaidOutPanel],
+    extent: Rect,
+    seam_allowance_cm: f64,
+    units: Units,
+) -> Drawing {
+    let allowance = usable_seam_allowance(seam_allowance_cm);
     let pieces = placed
         .iter()
-        .map(|place| {
+        .filter_map(|place| {
+            let panel = pattern.panels.get(&place.name).filter(|p| is_drawable(p))?;
             let to_sheet = Affine::translate(place.offset);
-            draw_piece(
+            Some(draw_piece(
                 pattern,
                 &place.name,
-                &pattern.panels[&place.name],
+                panel,
                 to_sheet,
                 allowance,
                 units,
-            )
+            ))
         })
         .collect();
     Drawing {

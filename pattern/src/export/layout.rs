@@ -22,26 +22,70 @@ pub struct LaidOutPanel {
 /// (the outline grown by a seam allowance of `margin` cm); returns the places and the sheet's
 /// extent (cm, y up, from the origin). Panels that cannot be drawn (see [`is_drawable`]) are left out.
 pub fn lay_out(pattern: &Pattern, margin: f64) -> (Vec<LaidOutPanel>, Rect) {
+    lay_out_in_rows(pattern, margin, f64::INFINITY)
+}
+
+/// Like [`lay_out`], but a panel that would reach past `max_width` cm starts a new row below
+/// (a row always takes at least one panel).
+pub fn lay_out_in_rows(
+    pattern: &Pattern,
+    margin: f64,
+    max_width: f64,
+) -> (Vec<LaidOutPanel>, Rect) {
+    lay_out_boxes(&cut_boxes(pattern, margin), max_width)
+}
+
+/// The drawable panels in order with the boxes of their cut lines (panel coordinates) for a
+/// seam allowance of `margin` cm.
+pub fn cut_boxes(pattern: &Pattern, margin: f64) -> Vec<(String, Rect)> {
+    pattern
+        .ordered_panel_names()
+        .into_iter()
+        .filter(|name| is_drawable(&pattern.panels[*name]))
+        .map(|name| (name.to_string(), cut_box(&pattern.panels[name], margin)))
+        .collect()
+}
+
+/// Rows of named boxes (see [`lay_out_in_rows`]): the places and the sheet's extent.
+pub fn lay_out_boxes(boxes: &[(String, Rect)], max_width: f64) -> (Vec<LaidOutPanel>, Rect) {
+    let mut rows: Vec<Vec<&(String, Rect)>> = vec![Vec::new()];
     let mut x = GAP_CM;
-    let mut height: f64 = 0.0;
-    let mut placed = Vec::new();
-    for name in pattern.ordered_panel_names() {
-        let panel = &pattern.panels[name];
-        if !is_drawable(panel) {
-            continue;
+    let mut width = GAP_CM * 2.0;
+    for named in boxes {
+        let bbox = named.1;
+        let row = rows
+            .last_mut()
+            .filter(|r| r.is_empty() || x + bbox.width() + GAP_CM <= max_width);
+        match row {
+            Some(row) => row.push(named),
+            None => {
+                rows.push(vec![named]);
+                x = GAP_CM;
+            }
         }
-        let bbox = cut_box(panel, margin);
-        placed.push(LaidOutPanel {
-            name: name.to_string(),
-            offset: Vec2::new(x - bbox.x0, GAP_CM - bbox.y0),
-        });
         x += bbox.width() + GAP_CM;
-        height = height.max(bbox.height());
+        width = width.max(x);
     }
-    (
-        placed,
-        Rect::new(0.0, 0.0, x.max(GAP_CM * 2.0), height + 2.0 * GAP_CM),
-    )
+    let heights: Vec<f64> = rows
+        .iter()
+        .map(|r| r.iter().map(|(_, b)| b.height()).fold(0.0, f64::max))
+        .collect();
+    let height = GAP_CM + heights.iter().map(|h| h + GAP_CM).sum::<f64>();
+    let mut placed = Vec::new();
+    let mut top = height - GAP_CM;
+    for (row, row_height) in rows.iter().zip(&heights) {
+        let bottom = top - row_height;
+        let mut x = GAP_CM;
+        for (name, bbox) in row {
+            placed.push(LaidOutPanel {
+                name: name.clone(),
+                offset: Vec2::new(x - bbox.x0, bottom - bbox.y0),
+            });
+            x += bbox.width() + GAP_CM;
+        }
+        top = bottom - GAP_CM;
+    }
+    (placed, Rect::new(0.0, 0.0, width, height.max(GAP_CM * 2.0)))
 }
 
 /// Whether a panel has a loop of edges between existing vertices at finite coordinates.
@@ -88,6 +132,25 @@ mod tests {
                 for b in &boxes[i + 1..] {
                     assert!(a.intersect(*b).area() <= 0.0, "{name}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn rows_keep_to_the_width_and_do_not_overlap() {
+        let t = template("jumpsuit").unwrap();
+        let (single, wide) = lay_out(&t, 1.0);
+        let (placed, sheet) = lay_out_in_rows(&t, 1.0, 150.0);
+        assert_eq!(placed.len(), single.len());
+        assert!(sheet.width() <= 150.0 && sheet.height() > wide.height());
+        let boxes: Vec<Rect> = placed
+            .iter()
+            .map(|p| cut_box(&t.panels[&p.name], 1.0) + p.offset)
+            .collect();
+        for (i, a) in boxes.iter().enumerate() {
+            assert!(a.x0 >= 0.0 && a.y0 >= 0.0 && a.x1 <= sheet.x1 && a.y1 <= sheet.y1);
+            for b in &boxes[i + 1..] {
+                assert!(a.intersect(*b).area() <= 0.0);
             }
         }
     }

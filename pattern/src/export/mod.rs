@@ -8,7 +8,7 @@
 pub mod drawing;
 pub mod dxf;
 pub mod layout;
-
+pub mod pdf;
 pub mod seam;
 pub mod svg;
 mod units;
