@@ -1,0 +1,29 @@
+//! Reads a garment scan (.glb or .gltf with embedded buffers) into a mesh and a point cloud in the model's frame.
+//!
+//! [`read_scan`] takes the file's bytes (no file system, so it runs in the browser as well) and
+//! gives a [`ScanMesh`] in centimetres, +Y up, or an [`ImportError`] that says why the file cannot
+//! be used. [`sample_points`] turns the mesh into the point cloud the network reads.
+
+mod accessor;
+mod bounds;
+mod buffers;
+mod collect;
+mod container;
+mod document;
+mod error;
+mod extensions;
+mod frame;
+mod garment;
+mod limits;
+mod mesh;
+mod read;
+mod sample;
+mod scene;
+mod topology;
+
+pub use bounds::Bounds;
+pub use error::{Compression, ImportError, Measure};
+pub use limits::{MAX_FILE_BYTES, MAX_TRIANGLES, MAX_VERTICES};
+pub use mesh::ScanMesh;
+pub use read::read_scan;
+pub use sample::sample_points;
