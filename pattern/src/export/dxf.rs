@@ -1,13 +1,13 @@
 //! DXF-AAMA export: an R12 ASCII subset with one BLOCK per piece (layer 1 cut line and piece
-//! name, 8 sewing line, 7 grainline, 4 notches at the middle of stitched edges), inserted side
-//! by side. Units are mm.
+//! name, 8 sewing line when there is a seam allowance, 7 grainline, 4 notches at the middle of
+//! stitched edges), inserted side by side. Units are mm, and the header says so.
 
 use std::fmt::Write;
 
 use kurbo::{ParamCurve, Point, Vec2};
 
 use super::layout::lay_out;
-use super::seam::seam_allowance_outline;
+use super::seam::{seam_allowance_outline, usable_seam_allowance};
 use crate::pattern::Pattern;
 
 /// Millimetres per cm.
@@ -15,6 +15,15 @@ const MM_PER_CM: f64 = 10.0;
 
 /// Flattening tolerance (cm) of the sewing line.
 const FLATTEN_CM: f64 = 0.02;
+
+/// `$INSUNITS` for millimetres.
+const INSUNITS_MM: &str = "4";
+
+/// `$MEASUREMENT` for metric.
+const MEASUREMENT_METRIC: &str = "1";
+
+/// The longest block name written, in characters.
+const MAX_NAME_CHARS: usize = 64;
 
 /// The AAMA layer of the cut line and piece text.
 pub const LAYER_CUT: &str = "1";
@@ -26,30 +35,39 @@ pub const LAYER_GRAIN: &str = "7";
 pub const LAYER_SEW: &str = "8";
 
 /// The pattern as DXF-AAMA text; the seam allowance is `seam_allowance_cm` wide.
+/// Block names are the panel names made safe for R12 (see [`block_names`]).
 pub fn to_dxf(pattern: &Pattern, seam_allowance_cm: f64) -> String {
+    let seam_allowance_cm = usable_seam_allowance(seam_allowance_cm);
     let (placed, _) = lay_out(pattern, seam_allowance_cm);
+    let names = block_names(placed.iter().map(|p| p.name.as_str()));
     let mut out = String::new();
     pair(&mut out, 0, "SECTION");
     pair(&mut out, 2, "HEADER");
     pair(&mut out, 9, "$ACADVER");
     pair(&mut out, 1, "AC1009");
+    pair(&mut out, 9, "$INSUNITS");
+    pair(&mut out, 70, INSUNITS_MM);
+    pair(&mut out, 9, "$MEASUREMENT");
+    pair(&mut out, 70, MEASUREMENT_METRIC);
     pair(&mut out, 0, "ENDSEC");
     pair(&mut out, 0, "SECTION");
     pair(&mut out, 2, "BLOCKS");
-    for place in &placed {
+    for (place, name) in placed.iter().zip(&names) {
         let panel = &pattern.panels[&place.name];
         pair(&mut out, 0, "BLOCK");
         pair(&mut out, 8, "0");
-        pair(&mut out, 2, &place.name);
+        pair(&mut out, 2, name);
         pair(&mut out, 70, "0");
         point(&mut out, 10, Point::ZERO);
-        pair(&mut out, 3, &place.name);
+        pair(&mut out, 3, name);
         polyline(
             &mut out,
             LAYER_CUT,
             &seam_allowance_outline(panel, seam_allowance_cm),
         );
-        polyline(&mut out, LAYER_SEW, &panel.flatten(FLATTEN_CM));
+        if seam_allowance_cm > 0.0 {
+            polyline(&mut out, LAYER_SEW, &panel.flatten(FLATTEN_CM));
+        }
         let bbox = panel.bounding_box();
         let half = Vec2::new(0.0, bbox.height() * 0.3);
         line(
@@ -87,7 +105,7 @@ pub fn to_dxf(pattern: &Pattern, seam_allowance_cm: f64) -> String {
             &mut out,
             LAYER_CUT,
             bbox.center(),
-            &format!("Piece Name: {}", place.name),
+            &format!("Piece Name: {name}"),
         );
         pair(&mut out, 0, "ENDBLK");
         pair(&mut out, 8, "0");
@@ -95,15 +113,48 @@ pub fn to_dxf(pattern: &Pattern, seam_allowance_cm: f64) -> String {
     pair(&mut out, 0, "ENDSEC");
     pair(&mut out, 0, "SECTION");
     pair(&mut out, 2, "ENTITIES");
-    for place in &placed {
+    for (place, name) in placed.iter().zip(&names) {
         pair(&mut out, 0, "INSERT");
         pair(&mut out, 8, "0");
-        pair(&mut out, 2, &place.name);
+        pair(&mut out, 2, name);
         point(&mut out, 10, place.offset.to_point());
     }
     pair(&mut out, 0, "ENDSEC");
     pair(&mut out, 0, "EOF");
     out
+}
+
+/// Names safe as R12 block names and text, one per panel name and all different: characters
+/// other than ASCII letters, digits, `-`, `_` and `$` become `_`, and a name already taken gets
+/// `_2`, `_3`, … appended.
+pub fn block_names<'a>(panel_names: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let mut names: Vec<String> = Vec::new();
+    for panel in panel_names {
+        let safe: String = panel
+            .chars()
+            .take(MAX_NAME_CHARS)
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '$') {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let safe = if safe.is_empty() {
+            "piece".to_string()
+        } else {
+            safe
+        };
+        let mut name = safe.clone();
+        let mut n = 1;
+        while names.contains(&name) {
+            n += 1;
+            name = format!("{safe}_{n}");
+        }
+        names.push(name);
+    }
+    names
 }
 
 fn pair(out: &mut String, code: i32, value: &str) {
@@ -154,22 +205,79 @@ fn text(out: &mut String, layer: &str, at: Point, value: &str) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::templates::template;
-    use ::dxf::Drawing;
-    use ::dxf::entities::EntityType;
+    use crate::geometry::polygon_signed_area;
+    use crate::templates::{TEMPLATES, template};
+    use ::dxf::entities::{EntityType, Polyline};
+    use ::dxf::enums::{DrawingUnits, Units};
+    use ::dxf::{Block, Drawing};
 
     fn read_back(text: &str) -> Drawing {
         Drawing::load(&mut text.as_bytes()).expect("the dxf crate reads the export")
+    }
+
+    fn polylines<'a>(block: &'a Block, layer: &str) -> Vec<&'a Polyline> {
+        block
+            .entities
+            .iter()
+            .filter(|e| e.common.layer == layer)
+            .filter_map(|e| match &e.specific {
+                EntityType::Polyline(p) => Some(p),
+                _ => None,
+            })
+            .collect()
+    }
+
+    fn area_mm2(polyline: &Polyline) -> f64 {
+        let points: Vec<Point> = polyline
+            .vertices()
+            .map(|v| Point::new(v.location.x, v.location.y))
+            .collect();
+        polygon_signed_area(&points).abs()
+    }
+
+    #[test]
+    fn every_template_reads_back_with_one_block_per_panel_and_closed_outlines() {
+        for (name, _) in TEMPLATES {
+            let t = template(name).unwrap();
+            for allowance in [0.0, 1.0] {
+                let drawing = read_back(&to_dxf(&t, allowance));
+                assert_eq!(drawing.header.default_drawing_units, Units::Millimeters);
+                assert_eq!(drawing.header.drawing_units, DrawingUnits::Metric);
+                let blocks: Vec<&Block> = drawing.blocks().collect();
+                assert_eq!(blocks.len(), t.panels.len(), "{name}");
+                let mut seen: Vec<&str> = blocks.iter().map(|b| b.name.as_str()).collect();
+                seen.sort_unstable();
+                let expected: Vec<&str> = t.panels.keys().map(String::as_str).collect();
+                assert_eq!(seen, expected, "{name}: one block named by each panel");
+                for block in blocks {
+                    let panel = &t.panels[&block.name];
+                    let cut = polylines(block, LAYER_CUT);
+                    let sew = polylines(block, LAYER_SEW);
+                    assert_eq!(cut.len(), 1, "{name}/{}", block.name);
+                    assert!(cut[0].is_closed() && cut[0].vertices().count() >= 3);
+                    let sewn_area = panel.area() * MM_PER_CM * MM_PER_CM;
+                    if allowance > 0.0 {
+                        assert_eq!(sew.len(), 1);
+                        assert!(sew[0].is_closed());
+                        assert!((area_mm2(sew[0]) - sewn_area).abs() < 0.01 * sewn_area);
+                        assert!(
+                            area_mm2(cut[0]) > area_mm2(sew[0]),
+                            "the cut line is outside"
+                        );
+                    } else {
+                        assert!(sew.is_empty());
+                        assert!((area_mm2(cut[0]) - sewn_area).abs() < 0.01 * sewn_area);
+                    }
+                }
+            }
+        }
     }
 
     #[test]
     fn every_piece_is_a_block_with_the_aama_layers() {
         let t = template("tee").unwrap();
         let drawing = read_back(&to_dxf(&t, 1.0));
-        let blocks: Vec<_> = drawing.blocks().collect();
-        assert_eq!(blocks.len(), t.panels.len());
-        for block in blocks {
-            assert!(t.panels.contains_key(&block.name));
+        for block in drawing.blocks() {
             let layers: Vec<&str> = block
                 .entities
                 .iter()
@@ -196,18 +304,32 @@ mod tests {
         let t = template("skirt_2_panels").unwrap();
         let drawing = read_back(&to_dxf(&t, 1.0));
         let block = drawing.blocks().find(|b| b.name == "front").unwrap();
-        let xs: Vec<f64> = block
-            .entities
+        let xs: Vec<f64> = polylines(block, LAYER_SEW)
             .iter()
-            .filter(|e| e.common.layer == LAYER_SEW)
-            .flat_map(|e| match &e.specific {
-                EntityType::Polyline(p) => p.vertices().map(|v| v.location.x).collect(),
-                _ => vec![],
-            })
+            .flat_map(|p| p.vertices().map(|v| v.location.x))
             .collect();
         let width = xs.iter().cloned().fold(f64::MIN, f64::max)
             - xs.iter().cloned().fold(f64::MAX, f64::min);
         let expected = t.panels["front"].bounding_box().width() * MM_PER_CM;
         assert!((width - expected).abs() < 1.0, "{width} vs {expected}");
+    }
+
+    #[test]
+    fn odd_panel_names_become_distinct_safe_block_names() {
+        let mut t = template("skirt_2_panels").unwrap();
+        let front = t.panels.remove("front").unwrap();
+        let back = t.panels.remove("back").unwrap();
+        t.panels.insert("a\n  0\nEOF".into(), front);
+        t.panels.insert("a___0_EOF".into(), back);
+        t.panel_order = None;
+        let text = to_dxf(&t, 1.0);
+        let drawing = read_back(&text);
+        let names: Vec<String> = drawing.blocks().map(|b| b.name.clone()).collect();
+        assert_eq!(names, ["a___0_EOF", "a___0_EOF_2"]);
+        assert_eq!(
+            text.matches("\nEOF\n").count(),
+            1,
+            "only the real end of file"
+        );
     }
 }
