@@ -1,5 +1,6 @@
-//! The app shell: the header and the compute status line.
+//! The app shell: the header, the compute status line and the editor.
 
+use crate::editor::Editor;
 use crate::startup::{Startup, start_compute};
 use leptos::prelude::*;
 
@@ -15,6 +16,7 @@ pub fn App() -> impl IntoView {
         </header>
         <main>
             <ComputeStatus startup=startup />
+            <Editor />
         </main>
     }
 }

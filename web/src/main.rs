@@ -1,9 +1,27 @@
-//! The PersonalTailor browser app: mounts the app shell and registers the service worker.
+//! The PersonalTailor browser app: mounts the app shell and the editor, and registers the service worker.
 
 mod adapter_info;
 mod app;
+mod browser;
+mod editor;
+mod history_buttons;
+mod message;
 mod offline;
+mod orbit;
+mod palette;
+mod pattern_sheet;
+mod pattern_view;
+mod placement;
+mod prediction;
+mod progress;
+mod prompt_box;
+mod scan_open;
+mod scan_opener;
+mod scan_view;
+mod sketch_pad;
+mod slot_toggles;
 mod startup;
+mod units;
 
 fn main() {
     console_error_panic_hook::set_once();

@@ -1,0 +1,66 @@
+//! Small helpers over the browser's APIs: reading files, fetching the app's own files, yielding.
+
+use js_sys::{Promise, Uint8Array};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_futures::JsFuture;
+
+/// The bytes of a file the user chose or dropped.
+pub async fn file_bytes(file: &web_sys::File) -> Result<Vec<u8>, String> {
+    let buffer = JsFuture::from(file.array_buffer())
+        .await
+        .map_err(|e| format!("the browser could not read the file ({})", describe(&e)))?;
+    Ok(Uint8Array::new(&buffer).to_vec())
+}
+
+/// The bytes of one of the app's own files, e.g. `./samples/tee.glb`.
+pub async fn fetch_bytes(url: &str) -> Result<Vec<u8>, String> {
+    let response = fetch(url).await?;
+    let promise = response
+        .array_buffer()
+        .map_err(|e| format!("{url} could not be read ({})", describe(&e)))?;
+    let buffer = JsFuture::from(promise)
+        .await
+        .map_err(|e| format!("{url} could not be read ({})", describe(&e)))?;
+    Ok(Uint8Array::new(&buffer).to_vec())
+}
+
+/// The text of one of the app's own files.
+pub async fn fetch_text(url: &str) -> Result<String, String> {
+    let bytes = fetch_bytes(url).await?;
+    String::from_utf8(bytes).map_err(|_| format!("{url} is not UTF-8 text"))
+}
+
+async fn fetch(url: &str) -> Result<web_sys::Response, String> {
+    let window = web_sys::window().ok_or("no browser window")?;
+    let response = JsFuture::from(window.fetch_with_str(url))
+        .await
+        .map_err(|e| format!("{url} could not be loaded ({})", describe(&e)))?;
+    let response: web_sys::Response = response
+        .dyn_into()
+        .map_err(|_| format!("{url} gave no response"))?;
+    if !response.ok() {
+        return Err(format!(
+            "{url} could not be loaded (HTTP {})",
+            response.status()
+        ));
+    }
+    Ok(response)
+}
+
+/// Lets the browser handle input and paint before the next heavy step.
+pub async fn yield_to_browser() {
+    let promise = Promise::new(&mut |resolve, _| {
+        if let Some(window) = web_sys::window() {
+            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 0);
+        }
+    });
+    let _ = JsFuture::from(promise).await;
+}
+
+fn describe(error: &JsValue) -> String {
+    error
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .or_else(|| error.as_string())
+        .unwrap_or_else(|| "unknown error".to_string())
+}

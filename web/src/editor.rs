@@ -1,0 +1,203 @@
+//! The editor: open a scan, see it in 3D with its predicted pattern, and personalize the design.
+
+use std::sync::Arc;
+
+use design::{Design, Edit, Instruction};
+use leptos::prelude::*;
+use pattern::classes::PANEL_CLASS_COUNT;
+
+use crate::browser::yield_to_browser;
+use crate::history_buttons::HistoryButtons;
+use crate::message::{Message, MessageLine};
+use crate::pattern_view::PatternView;
+use crate::placement::placed_outlines;
+use crate::prediction::{Prediction, predict};
+use crate::progress::{Progress, ScanStatus, Step};
+use crate::prompt_box::PromptBox;
+use crate::scan_open::{OpenedScan, open_scan};
+use crate::scan_opener::{ScanOpener, ScanSource};
+use crate::scan_view::ScanView;
+use crate::sketch_pad::SketchPad;
+use crate::slot_toggles::SlotToggles;
+
+/// The design being edited, with each panel's slot.
+#[derive(Clone, Debug, PartialEq)]
+struct Editing {
+    design: Design,
+    panel_slots: Vec<(String, usize)>,
+}
+
+impl Editing {
+    fn new(scan: &OpenedScan, prediction: Prediction) -> Editing {
+        let mut active = [false; PANEL_CLASS_COUNT];
+        for &(_, slot) in &prediction.panel_slots {
+            if let Some(on) = active.get_mut(slot) {
+                *on = true;
+            }
+        }
+        Editing {
+            design: Design::new(
+                scan.name.clone(),
+                Instruction::from_active(&active),
+                prediction.pattern,
+            ),
+            panel_slots: prediction.panel_slots,
+        }
+    }
+
+    /// The pattern as the current instruction shows it.
+    fn shown(&self) -> Prediction {
+        let instruction = self.design.instruction();
+        let predicted = Prediction {
+            pattern: self.design.pattern.clone(),
+            panel_slots: self.panel_slots.clone(),
+        };
+        predicted.shown(|slot| instruction.slots.get(slot).is_some_and(|s| s.is_on()))
+    }
+}
+
+/// Opens `source` and predicts its pattern.
+async fn load(
+    source: &ScanSource,
+    progress: RwSignal<Progress>,
+) -> Result<(OpenedScan, Result<Prediction, String>), String> {
+    let scan = open_scan(source, progress).await?;
+    progress.set(Progress::Working(Step::Predicting));
+    yield_to_browser().await;
+    let prediction = predict(&scan).await;
+    Ok((scan, prediction))
+}
+
+/// The editor below the app's header.
+#[component]
+pub fn Editor() -> impl IntoView {
+    let progress = RwSignal::new(Progress::Idle);
+    let message = RwSignal::new(None::<Message>);
+    let scan = RwSignal::new(None::<OpenedScan>);
+    let editing = RwSignal::new(None::<Editing>);
+    let selected = RwSignal::new(None::<String>);
+    let sketch_slot = RwSignal::new(0usize);
+    let opening = StoredValue::new(0u64);
+
+    let on_open = Callback::new(move |source: ScanSource| {
+        let ticket = opening.get_value() + 1;
+        opening.set_value(ticket);
+        message.set(None);
+        leptos::task::spawn_local(async move {
+            let result = load(&source, progress).await;
+            if opening.get_value() != ticket {
+                return;
+            }
+            match result {
+                Ok((opened, Ok(prediction))) => {
+                    let summary = format!(
+                        "{}: {} panels predicted from {} points.",
+                        opened.name,
+                        prediction.pattern.panels.len(),
+                        opened.points.len()
+                    );
+                    editing.set(Some(Editing::new(&opened, prediction)));
+                    scan.set(Some(opened));
+                    selected.set(None);
+                    progress.set(Progress::Ready(summary));
+                }
+                Ok((opened, Err(why))) => {
+                    progress.set(Progress::Ready(format!(
+                        "{}: {} points.",
+                        opened.name,
+                        opened.points.len()
+                    )));
+                    editing.set(None);
+                    scan.set(Some(opened));
+                    message.set(Some(Message::notice(why)));
+                }
+                Err(why) => {
+                    progress.set(Progress::Failed);
+                    message.set(Some(Message::error(why)));
+                }
+            }
+        });
+    });
+
+    let instruction =
+        Memo::new(move |_| editing.with(|e| e.as_ref().map(|e| e.design.instruction())));
+    let shown = Memo::new(move |_| editing.with(|e| e.as_ref().map(Editing::shown)));
+    let on_edit = Callback::new(move |edit: Edit| {
+        editing.update(|e| {
+            if let Some(e) = e {
+                e.design.history.push(edit);
+            }
+        });
+    });
+    let can_undo = Signal::derive(move || {
+        editing.with(|e| e.as_ref().is_some_and(|e| e.design.history.can_undo()))
+    });
+    let can_redo = Signal::derive(move || {
+        editing.with(|e| e.as_ref().is_some_and(|e| e.design.history.can_redo()))
+    });
+    let on_undo = Callback::new(move |()| {
+        editing.update(|e| {
+            if let Some(e) = e {
+                e.design.history.undo();
+            }
+        })
+    });
+    let on_redo = Callback::new(move |()| {
+        editing.update(|e| {
+            if let Some(e) = e {
+                e.design.history.redo();
+            }
+        })
+    });
+    let enabled = Signal::derive(move || editing.with(Option::is_some));
+    Effect::new(move |_| {
+        let slot = selected
+            .get()
+            .and_then(|name| shown.with_untracked(|s| s.as_ref().and_then(|s| s.slot_of(&name))));
+        if let Some(slot) = slot {
+            sketch_slot.set(slot);
+        }
+    });
+
+    let points = Signal::derive(move || {
+        scan.with(|s| {
+            s.as_ref()
+                .map(|s| Arc::clone(&s.points))
+                .unwrap_or_default()
+        })
+    });
+    let outlines = Signal::derive(move || {
+        shown.with(|s| {
+            s.as_ref()
+                .map(|s| placed_outlines(&s.pattern, |name| s.slot_of(name)))
+                .unwrap_or_default()
+        })
+    });
+    let notes = move || {
+        scan.with(|s| s.as_ref().map(|s| s.notes.clone()).unwrap_or_default())
+            .into_iter()
+            .map(|note| view! { <li>{note}</li> })
+            .collect_view()
+    };
+
+    view! {
+        <section class="editor">
+            <ScanOpener on_open=on_open />
+            <ScanStatus progress=progress />
+            <MessageLine message=message />
+            <ul id="scan-notes" class="notes">{notes}</ul>
+            <div class="workspace">
+                <div class="side">
+                    <ScanView points=points outlines=outlines />
+                    <HistoryButtons can_undo=can_undo can_redo=can_redo on_undo=on_undo on_redo=on_redo />
+                    <PromptBox enabled=enabled on_edit=on_edit />
+                    <SlotToggles instruction=instruction on_edit=on_edit />
+                    <SketchPad enabled=enabled chosen=sketch_slot on_edit=on_edit />
+                </div>
+                <div class="main">
+                    <PatternView shown=Signal::from(shown) selected=selected />
+                </div>
+            </div>
+        </section>
+    }
+}

@@ -1,0 +1,97 @@
+//! Opening a scan: a drop zone, a file picker and "Try a sample" buttons.
+
+use leptos::prelude::*;
+use pattern::templates::GARMENT_TYPES;
+use wasm_bindgen::JsCast;
+
+/// Where a scan comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ScanSource {
+    /// A file the user chose or dropped.
+    File(web_sys::File),
+    /// One of the bundled sample garments, by garment type.
+    Sample(&'static str),
+}
+
+impl ScanSource {
+    /// The name the page shows for it.
+    pub fn name(&self) -> String {
+        match self {
+            ScanSource::File(file) => file.name(),
+            ScanSource::Sample(garment) => sample_label(garment),
+        }
+    }
+}
+
+/// A garment type as a button says it, e.g. `jacket hood sleeveless`.
+pub fn sample_label(garment: &str) -> String {
+    garment.replace('_', " ")
+}
+
+/// The drop zone, the file picker and one button per bundled sample.
+#[component]
+pub fn ScanOpener(on_open: Callback<ScanSource>) -> impl IntoView {
+    let dragging = RwSignal::new(false);
+    let on_drop = move |ev: web_sys::DragEvent| {
+        ev.prevent_default();
+        dragging.set(false);
+        let file = ev
+            .data_transfer()
+            .and_then(|t| t.files())
+            .and_then(|files| files.item(0));
+        if let Some(file) = file {
+            on_open.run(ScanSource::File(file));
+        }
+    };
+    let on_pick = move |ev: web_sys::Event| {
+        let Some(input) = ev
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::HtmlInputElement>().ok())
+        else {
+            return;
+        };
+        if let Some(file) = input.files().and_then(|files| files.item(0)) {
+            on_open.run(ScanSource::File(file));
+        }
+        // Choosing the same file again should open it again.
+        input.set_value("");
+    };
+    view! {
+        <section class="scan-opener" aria-label="Open a scan">
+            <div
+                id="drop-zone"
+                class="drop-zone"
+                class:dragging=move || dragging.get()
+                on:dragover=move |ev: web_sys::DragEvent| {
+                    ev.prevent_default();
+                    dragging.set(true);
+                }
+                on:dragleave=move |_| dragging.set(false)
+                on:drop=on_drop
+            >
+                <label for="scan-file">"Drop a garment scan here, or "</label>
+                <input id="scan-file" type="file" accept=".glb,.gltf,model/gltf-binary,model/gltf+json" on:change=on_pick />
+                <p class="hint">
+                    ".glb, or .gltf with its buffers embedded. The scan stays on this device."
+                </p>
+            </div>
+            <div class="samples">
+                <span class="samples-title">"Try a sample:"</span>
+                {GARMENT_TYPES
+                    .iter()
+                    .map(|&garment| {
+                        view! {
+                            <button
+                                class="sample"
+                                data-sample=garment
+                                on:click=move |_| on_open.run(ScanSource::Sample(garment))
+                            >
+                                {sample_label(garment)}
+                            </button>
+                        }
+                    })
+                    .collect_view()}
+            </div>
+        </section>
+    }
+}

@@ -1,0 +1,136 @@
+//! The 3D view: the scan's points and the panels' placement, drawn on a canvas; drag to orbit,
+//! the wheel to zoom.
+
+use std::sync::Arc;
+
+use leptos::html::Canvas;
+use leptos::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::CanvasRenderingContext2d;
+
+use crate::orbit::{Framing, Orbit};
+use crate::palette::slot_colour;
+use crate::placement::PlacedOutline;
+
+/// Shades of the points, far to near.
+const DEPTH_SHADES: [&str; 6] = [
+    "#b9c1c6", "#a3adb3", "#8c989f", "#75838b", "#5f6e77", "#485963",
+];
+
+/// The canvas with its orbit camera.
+#[component]
+pub fn ScanView(
+    /// The scan's sampled points (cm).
+    points: Signal<Arc<Vec<[f32; 3]>>>,
+    /// The panels placed in 3D.
+    outlines: Signal<Vec<PlacedOutline>>,
+) -> impl IntoView {
+    let canvas = NodeRef::<Canvas>::new();
+    let orbit = RwSignal::new(Orbit::default());
+    let drag = RwSignal::new(None::<(f64, f64)>);
+    Effect::new(move |_| {
+        let (points, outlines, orbit) = (points.get(), outlines.get(), orbit.get());
+        if let Some(canvas) = canvas.get() {
+            draw(&canvas, &points, &outlines, orbit);
+        }
+    });
+    let on_down = move |ev: web_sys::PointerEvent| {
+        if let Some(target) = ev
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+        {
+            let _ = target.set_pointer_capture(ev.pointer_id());
+        }
+        drag.set(Some((ev.client_x() as f64, ev.client_y() as f64)));
+    };
+    let on_move = move |ev: web_sys::PointerEvent| {
+        if let Some((x, y)) = drag.get_untracked() {
+            let (nx, ny) = (ev.client_x() as f64, ev.client_y() as f64);
+            orbit.update(|o| *o = o.dragged(nx - x, ny - y));
+            drag.set(Some((nx, ny)));
+        }
+    };
+    view! {
+        <figure class="scan-view">
+            <canvas
+                id="scan-canvas"
+                node_ref=canvas
+                data-points=move || points.get().len()
+                data-outlines=move || outlines.get().len()
+                on:pointerdown=on_down
+                on:pointermove=on_move
+                on:pointerup=move |_| drag.set(None)
+                on:pointercancel=move |_| drag.set(None)
+                on:wheel=move |ev: web_sys::WheelEvent| {
+                    ev.prevent_default();
+                    orbit.update(|o| *o = o.wheeled(ev.delta_y()));
+                }
+            ></canvas>
+            <figcaption>"Drag to turn, scroll to zoom. Outlines show where each panel sits."</figcaption>
+        </figure>
+    }
+}
+
+fn draw(
+    canvas: &web_sys::HtmlCanvasElement,
+    points: &[[f32; 3]],
+    outlines: &[PlacedOutline],
+    orbit: Orbit,
+) {
+    let ratio = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
+    let (width, height) = (
+        (canvas.client_width() as f64 * ratio).max(1.0),
+        (canvas.client_height() as f64 * ratio).max(1.0),
+    );
+    canvas.set_width(width as u32);
+    canvas.set_height(height as u32);
+    let Some(context) = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
+    else {
+        return;
+    };
+    context.clear_rect(0.0, 0.0, width, height);
+    let to_f64 = |p: &[f32; 3]| p.map(f64::from);
+    let framing = Framing::around(
+        points
+            .iter()
+            .map(to_f64)
+            .chain(outlines.iter().flat_map(|o| o.points.iter().copied())),
+    );
+    let mut projected: Vec<_> = points
+        .iter()
+        .map(|p| orbit.project(&framing, to_f64(p), width, height))
+        .collect();
+    projected.sort_by(|a, b| a.depth.total_cmp(&b.depth));
+    let size = 2.0 * ratio;
+    let bucket = projected.len().div_ceil(DEPTH_SHADES.len()).max(1);
+    for (shade, chunk) in projected.chunks(bucket).enumerate() {
+        context.set_fill_style_str(DEPTH_SHADES[shade.min(DEPTH_SHADES.len() - 1)]);
+        for p in chunk {
+            context.fill_rect(p.x - size / 2.0, p.y - size / 2.0, size, size);
+        }
+    }
+    context.set_line_width(2.0 * ratio);
+    for outline in outlines {
+        let colour = slot_colour(outline.slot);
+        context.begin_path();
+        for (i, p) in outline.points.iter().enumerate() {
+            let q = orbit.project(&framing, *p, width, height);
+            if i == 0 {
+                context.move_to(q.x, q.y);
+            } else {
+                context.line_to(q.x, q.y);
+            }
+        }
+        context.close_path();
+        context.set_global_alpha(0.18);
+        context.set_fill_style_str(colour);
+        context.fill();
+        context.set_global_alpha(1.0);
+        context.set_stroke_style_str(colour);
+        context.stroke();
+    }
+}
