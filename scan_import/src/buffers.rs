@@ -36,14 +36,14 @@ pub fn load<'a>(
                 })?),
                 Source::Uri(uri) => Cow::Owned(decode_uri(i, uri)?),
             };
-            if data.len() < buffer.length() {
+            let declared = doc.as_json().buffers[i].byte_length.0;
+            if (data.len() as u64) < declared {
                 let what = match buffer.source() {
                     Source::Bin => "the GLB binary chunk",
                     Source::Uri(_) => "its data: URI",
                 };
                 return Err(ImportError::Truncated(format!(
-                    "buffer {i} declares {} bytes but {what} holds {}",
-                    buffer.length(),
+                    "buffer {i} declares {declared} bytes but {what} holds {}",
                     data.len()
                 )));
             }

@@ -166,3 +166,44 @@ pub fn collect(
     }
     Ok(soup)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One triangle drawn by two nodes, the second mirrored in x.
+    fn two_instances() -> (gltf::Document, Vec<u8>) {
+        let json = r#"{"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1]}],
+            "nodes": [{"mesh": 0}, {"mesh": 0, "scale": [-1, 1, 1]}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}, {"attributes": {"POSITION": 0}, "mode": 1}]}],
+            "buffers": [{"byteLength": 36}],
+            "bufferViews": [{"buffer": 0, "byteLength": 36}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}]}"#;
+        let bin = [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+            .iter()
+            .flatten()
+            .flat_map(|c| c.to_le_bytes())
+            .collect();
+        (crate::document::parse(json.as_bytes()).unwrap(), bin)
+    }
+
+    #[test]
+    fn every_instance_is_read_and_mirrored_ones_keep_their_winding() {
+        let (doc, bin) = two_instances();
+        let mut notes = vec![];
+        let soup = collect(&doc, Some(&bin), &mut notes).unwrap();
+        assert_eq!(soup.positions[4], [-1.0, 0.0, 0.0]);
+        assert_eq!(soup.triangles, [[0, 1, 2], [3, 5, 4]]);
+        assert_eq!(notes, ["skipped 2 points or lines primitive(s)"]);
+    }
+
+    #[test]
+    fn a_buffer_without_data_is_an_error() {
+        let (doc, _) = two_instances();
+        let e = collect(&doc, None, &mut vec![]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "malformed glTF: buffer 0 has no URI and the file has no GLB binary chunk"
+        );
+    }
+}

@@ -379,6 +379,28 @@ fn corrupted_samples_never_panic() {
     assert!(outcomes[0] > 0 && outcomes[1] > 0, "{outcomes:?}");
 }
 
+/// Rewrites numbers in a sample's JSON (indices, counts, offsets, lengths, component types):
+/// every outcome must be a mesh or an error, never a panic.
+#[test]
+fn corrupted_numbers_in_the_json_never_panic() {
+    let bytes = sample("skirt_2_panels");
+    let json_end = 20 + u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let digits: Vec<usize> = (20..json_end)
+        .filter(|&i| bytes[i].is_ascii_digit())
+        .collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(17);
+    let mut errors = 0;
+    for _ in 0..400 {
+        let mut b = bytes.clone();
+        for _ in 0..1 + rng.next_u32() % 3 {
+            let at = digits[rng.next_u32() as usize % digits.len()];
+            b[at] = b"0123456789"[rng.next_u32() as usize % 10];
+        }
+        errors += read_scan(&b).is_err() as usize;
+    }
+    assert!(errors > 40, "{errors} of 400 corrupted files refused");
+}
+
 #[test]
 fn sampled_points_lie_on_a_sample_in_cm() {
     let mesh: ScanMesh = read_scan(&sample("jumpsuit")).unwrap();
