@@ -19,7 +19,9 @@ impl fmt::Display for Compression {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
             Compression::Draco => "Draco-compressed (KHR_draco_mesh_compression)",
-            Compression::Meshopt => "meshopt-compressed (EXT_meshopt_compression)",
+            Compression::Meshopt => {
+                "meshopt-compressed (EXT_meshopt_compression or KHR_meshopt_compression)"
+            }
             Compression::Quantization => "quantized (KHR_mesh_quantization: integer positions)",
         })
     }
