@@ -327,3 +327,28 @@ fn names_from_a_file_stay_text() {
         .collect();
     assert!(all.iter().any(|t| t == "a) Tj (b\\ \u{e9} ?"), "{all:?}");
 }
+
+#[test]
+fn broken_stitches_and_panels_are_left_out_of_every_export() {
+    use pattern::export::dxf::to_dxf;
+    use pattern::export::svg::{SvgOptions, to_svg};
+    use pattern::{Stitch, StitchSide};
+    let mut t = template("tee").unwrap();
+    t.stitches.push(Stitch::new(
+        StitchSide::new("front", 99),
+        StitchSide::new("nowhere", 0),
+    ));
+    t.panels.get_mut("back").unwrap().edges[0].endpoints[0] = 1000;
+    let bytes = to_tiled_pdf(&t, &PdfOptions::default()).unwrap();
+    check_xref(&bytes);
+    let doc = Document::load_mem(&bytes).unwrap();
+    let all: Vec<String> = pages(&doc)
+        .into_iter()
+        .flat_map(|id| texts(&ops(&doc, id)))
+        .collect();
+    assert!(all.iter().any(|t| t == "front") && !all.iter().any(|t| t == "back"));
+    let svg = to_svg(&t, &SvgOptions::default());
+    assert!(svg.contains(r#"data-panel="front""#) && !svg.contains(r#"data-panel="back""#));
+    let dxf = to_dxf(&t, 1.0);
+    assert!(dxf.contains("Piece Name: front") && !dxf.contains("Piece Name: back"));
+}

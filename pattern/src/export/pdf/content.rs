@@ -225,17 +225,10 @@ impl Content {
     }
 }
 
-/// The bounding box of a drawing item (text by its Helvetica width and font size).
-pub fn item_bounds(item: &Item) -> Rect {
-    match &item.shape {
-        ItemShape::Path(path) => path
-            .bounding_box()
-            .inflate(item.style.width, item.style.width),
-        ItemShape::Text { at, size, text } => {
-            let half = text_width(text, *size) / 2.0;
-            Rect::new(at.x - half, at.y - size * 0.25, at.x + half, at.y + size)
-        }
-    }
+/// The box a line of Helvetica centred on `at` covers (descenders included).
+pub fn text_bounds(at: Point, size: f64, text: &str) -> Rect {
+    let half = text_width(text, size) / 2.0;
+    Rect::new(at.x - half, at.y - size * 0.25, at.x + half, at.y + size)
 }
 
 /// A number with at most 4 decimals and no trailing zeros.

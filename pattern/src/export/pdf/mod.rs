@@ -21,7 +21,6 @@ use overview::overview_page;
 use tile_page::{PageNumber, tile_page};
 use writer::{PdfWriter, pdf_string};
 
-pub use overview::test_square;
 pub use paper::{PT_PER_CM, Paper};
 pub use tiles::{Tile, TileGrid, has_ink};
 

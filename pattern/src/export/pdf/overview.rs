@@ -20,7 +20,7 @@ const TITLE_CM: f64 = 0.6;
 const BODY_CM: f64 = 0.3;
 
 /// The test square as drawn on the overview page, in page cm.
-pub fn test_square(units: Units) -> Rect {
+fn test_square(units: Units) -> Rect {
     let side = units.test_square_cm();
     let at = MARGIN_CM + SQUARE_INSET_CM;
     Rect::new(at, at, at + side, at + side)

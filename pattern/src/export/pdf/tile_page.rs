@@ -6,7 +6,7 @@ use kurbo::{Affine, Point, Rect, Vec2};
 use super::MARGIN_CM;
 use super::content::{Align, Content};
 use super::paper::{PT_PER_CM, Paper};
-use super::tiles::{Tile, TileGrid, polygon_meets_rect};
+use super::tiles::{Tile, TileGrid, piece_has_ink};
 use crate::export::drawing::Drawing;
 
 /// Radius (cm) of an alignment circle.
@@ -49,7 +49,7 @@ pub fn tile_page(
         MARGIN_CM - region.y0,
     )));
     for piece in &drawing.pieces {
-        if polygon_meets_rect(&piece.cut, region.inflate(5.0, 5.0)) {
+        if piece_has_ink(piece, region) {
             for item in &piece.items {
                 c.item(item);
             }

@@ -3,8 +3,8 @@
 
 use kurbo::{Point, Rect, Size};
 
-use super::content::item_bounds;
-use crate::export::drawing::{Drawing, Shape};
+use super::content::text_bounds;
+use crate::export::drawing::{Drawing, PieceDrawing, Shape};
 
 /// One printer page's share of the sheet.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -109,17 +109,24 @@ impl Tile {
     }
 }
 
-/// Whether any piece of `drawing` (its cut line or inside, where every path lies) or any of
-/// its texts falls in `region`.
+/// Whether any piece of `drawing` has ink in `region` (see [`piece_has_ink`]).
 pub fn has_ink(drawing: &Drawing, region: Rect) -> bool {
-    drawing.pieces.iter().any(|piece| {
-        polygon_meets_rect(&piece.cut, region)
-            || piece
-                .items
-                .iter()
-                .filter(|i| i.style.visible && matches!(i.shape, Shape::Text { .. }))
-                .any(|i| overlaps(item_bounds(i), region))
-    })
+    drawing
+        .pieces
+        .iter()
+        .any(|piece| piece_has_ink(piece, region))
+}
+
+/// Whether the piece's cut line or inside (where every path of it lies) or any of its texts
+/// falls in `region`.
+pub fn piece_has_ink(piece: &PieceDrawing, region: Rect) -> bool {
+    polygon_meets_rect(&piece.cut, region)
+        || piece.items.iter().any(|i| match &i.shape {
+            Shape::Text { at, size, text } if i.style.visible => {
+                overlaps(text_bounds(*at, *size, text), region)
+            }
+            _ => false,
+        })
 }
 
 /// Whether the closed polygon and the rectangle share any area or boundary point.
