@@ -21,15 +21,21 @@ pub mod patches;
 pub mod placement_head;
 pub mod predictor;
 pub mod prompt_encoder;
+pub mod prompt_mixing;
 pub mod sinkhorn;
 pub mod sketch_encoder;
+pub mod sketch_strokes;
 pub mod stitch_assignment;
 pub mod stitch_graph;
 pub mod synthetic;
 pub mod text_projector;
 pub mod text_prompts;
 pub mod training;
+pub mod training_set;
 pub mod weights;
+
+/// The device type every tensor and module of this crate lives on.
+pub use burn::tensor::Device;
 
 /// Number of panel class slots, one per class of NeuralTailor's class file, in its order.
 pub const SLOT_COUNT: usize = 23;

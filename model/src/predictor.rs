@@ -75,7 +75,8 @@ pub struct EncodedScan {
 pub struct PredictedOutlines {
     /// Edges per slot (padded).
     pub max_edges: usize,
-    /// Edge vectors and curvatures in cm, `S × E × 4` values (`dx, dy, u, v`; `u, v` relative).
+    /// Edge vectors in cm and curvatures, `S × E × 4` values (`dx, dy, u, v`; `u, v` relative
+    /// to the edge, unscaled).
     pub edges: Vec<f32>,
     /// Probability of each edge existing, `S × E` values.
     pub edge_probabilities: Vec<f32>,
@@ -282,7 +283,10 @@ impl Predictor {
             let edges = read(outline.edges.flatten(0, 3)).await?;
             prediction.outlines = Some(PredictedOutlines {
                 max_edges: self.config.max_edges,
-                edges: edges.iter().map(|&v| n.length_to_scan(v)).collect(),
+                edges: edges
+                    .chunks_exact(4)
+                    .flat_map(|e| [n.length_to_scan(e[0]), n.length_to_scan(e[1]), e[2], e[3]])
+                    .collect(),
                 edge_probabilities: read(edge_probability.flatten(0, 2)).await?,
             });
         }

@@ -2,6 +2,7 @@
 //! and an Adam update. The network and the batch must live on an autodiff device.
 
 use burn::config::Config;
+use burn::grad_clipping::GradientClippingConfig;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::Tensor;
 
@@ -65,7 +66,7 @@ pub struct LossTerms {
 }
 
 /// The losses of one step read back as numbers.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LossReport {
     /// The weighted total.
     pub total: f32,
@@ -174,9 +175,11 @@ pub fn compute_losses(
     }
 }
 
-/// Adam, as the training step expects it.
+/// Adam, as the training step expects it, with gradients clipped to a norm of 1.
 pub fn adam() -> ModuleOptimizer {
-    AdamConfig::new().init()
+    AdamConfig::new()
+        .with_grad_clipping(Some(GradientClippingConfig::Norm(1.0)))
+        .init()
 }
 
 /// One optimisation step on `batch`: returns the updated network and the step's losses

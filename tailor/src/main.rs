@@ -1,6 +1,8 @@
 //! `tailor`: the native command-line tool for batch and data work on sewing patterns.
 
 mod commands;
+mod evaluation;
+mod loss_plot;
 
 use std::process::ExitCode;
 
@@ -28,6 +30,12 @@ enum Command {
     Drape(commands::drape::Args),
     /// Generate the synthetic training dataset.
     Datagen(commands::datagen::Args),
+    /// Train the network on a generated dataset.
+    Train(commands::train::Args),
+    /// Evaluate trained weights on the test splits of a dataset.
+    Eval(commands::eval::Args),
+    /// Predict the sewing pattern of a garment scan, optionally personalized by a prompt.
+    Predict(commands::predict::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +46,9 @@ fn main() -> ExitCode {
         Command::Sample(args) => commands::sample::run(args),
         Command::Drape(args) => commands::drape::run(args),
         Command::Datagen(args) => commands::datagen::run(args),
+        Command::Train(args) => commands::train::run(args),
+        Command::Eval(args) => commands::eval::run(args),
+        Command::Predict(args) => commands::predict::run(args),
     };
     match result {
         Ok(code) => code,

@@ -2,8 +2,11 @@
 
 pub mod datagen;
 pub mod drape;
+pub mod eval;
+pub mod predict;
 pub mod render;
 pub mod sample;
+pub mod train;
 pub mod validate;
 
 use std::path::Path;

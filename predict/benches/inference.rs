@@ -1,0 +1,68 @@
+//! Inference timings with the committed weights on a committed sample scan (native, flex):
+//! a full prediction (sampling, encoder, decoder, pattern) and a decoder-only edit (the sleeves
+//! switched off on the cached encoding). Prints the median and spread of each.
+//!
+//! `cargo bench -p predict --bench inference` (`ROUNDS=N` for more rounds).
+
+use std::path::Path;
+use std::time::Instant;
+
+use futures_executor::block_on;
+use model::Device;
+use model::predictor::{Prompt, SlotPrompt};
+use predict::PatternPredictor;
+use scan_import::{read_scan, sample_points};
+
+fn median_ms(mut times: Vec<f64>) -> (f64, f64, f64) {
+    times.sort_by(f64::total_cmp);
+    (times[times.len() / 2], times[0], times[times.len() - 1])
+}
+
+fn main() {
+    let rounds: usize = std::env::var("ROUNDS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10);
+    let public = Path::new(env!("CARGO_MANIFEST_DIR")).join("../public");
+    let config = std::fs::read_to_string(public.join("weights/personaltailor.config.json"))
+        .expect("committed configuration");
+    let weights = std::fs::read(public.join("weights/personaltailor.bpk")).expect("weights");
+    let started = Instant::now();
+    let predictor = PatternPredictor::from_bytes(&config, &weights, Device::flex()).unwrap();
+    println!(
+        "weights: {:.2} MB, loaded in {:.1} ms",
+        weights.len() as f64 / 1e6,
+        started.elapsed().as_secs_f64() * 1e3
+    );
+    let scan_bytes = std::fs::read(public.join("samples/tee.glb")).expect("sample scan");
+    let mut full = Vec::new();
+    let mut edit = Vec::new();
+    for round in 0..rounds {
+        let started = Instant::now();
+        let mesh = read_scan(&scan_bytes).unwrap();
+        let points: Vec<f32> = sample_points(&mesh, predictor.config().points, round as u64)
+            .into_iter()
+            .flatten()
+            .collect();
+        let scan = predictor.encode(&points).unwrap();
+        let first = block_on(predictor.predict(&scan, &Prompt::all_text())).unwrap();
+        full.push(started.elapsed().as_secs_f64() * 1e3);
+        let mut prompt = Prompt::text(&[false; model::SLOT_COUNT]);
+        for (_, slot) in &first.panel_slots {
+            prompt.slots[*slot] = SlotPrompt::Text;
+        }
+        for sleeve in 3..7 {
+            prompt.slots[sleeve] = SlotPrompt::Inactive;
+        }
+        let started = Instant::now();
+        let edited = block_on(predictor.predict(&scan, &prompt)).unwrap();
+        edit.push(started.elapsed().as_secs_f64() * 1e3);
+        assert!(edited.pattern.panels.len() <= first.pattern.panels.len());
+    }
+    for (name, times) in [("full prediction", full), ("decoder-only edit", edit)] {
+        let (median, low, high) = median_ms(times);
+        println!(
+            "{name}: median {median:.1} ms (min {low:.1}, max {high:.1}) over {rounds} rounds"
+        );
+    }
+}

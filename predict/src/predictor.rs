@@ -1,0 +1,262 @@
+//! The inference API: weights in, patterns out, with the scan's encoding cached so that a
+//! personalization edit re-runs only the decoder.
+
+use std::fmt;
+
+use kurbo::Point;
+use model::Device;
+use model::network::PersonalTailorConfig;
+use model::predictor::{
+    DECISION_THRESHOLD, EncodedScan, Prediction, PredictionError, Predictor, Prompt, SlotPrompt,
+};
+use pattern::classes::CLASS_SLOTS;
+use pattern::{Panel, Pattern, Stitch, StitchSide};
+use serde_json::json;
+
+use crate::outline::{OutlineSource, learned_panel, mask_panel};
+use crate::placement::quaternion_to_euler_xyz;
+
+/// Why a prediction could not be made.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PredictError(pub String);
+
+impl fmt::Display for PredictError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PredictError {}
+
+impl From<PredictionError> for PredictError {
+    fn from(e: PredictionError) -> Self {
+        PredictError(e.to_string())
+    }
+}
+
+/// A predicted pattern and what it came from.
+#[derive(Clone, Debug)]
+pub struct PredictedPattern {
+    /// The pattern in cm, its panels placed in the scan's frame.
+    pub pattern: Pattern,
+    /// Each panel's name and class slot, in slot order.
+    pub panel_slots: Vec<(String, usize)>,
+    /// Where each panel's outline came from (in the order of `panel_slots`): the requested
+    /// source, or the other one when the requested one gave no outline.
+    pub outline_sources: Vec<OutlineSource>,
+    /// The presence confidence of every slot.
+    pub confidences: Vec<f32>,
+    /// The network's raw output.
+    pub prediction: Prediction,
+}
+
+/// The trained network ready to predict patterns on one device.
+#[derive(Debug)]
+pub struct PatternPredictor {
+    inner: Predictor,
+    source: OutlineSource,
+}
+
+impl PatternPredictor {
+    /// A predictor from the network's configuration (JSON, as `tailor train` writes it beside
+    /// the weights) and its burnpack weights.
+    pub fn from_bytes(
+        config_json: &str,
+        weights: &[u8],
+        device: Device,
+    ) -> Result<Self, PredictError> {
+        let config: PersonalTailorConfig = serde_json::from_str(config_json)
+            .map_err(|e| PredictError(format!("the network configuration is unreadable: {e}")))?;
+        let inner = Predictor::from_weights(config, weights, device)
+            .map_err(|e| PredictError(format!("the weights do not fit the network: {e}")))?;
+        Ok(Self {
+            inner,
+            source: OutlineSource::Mask,
+        })
+    }
+
+    /// The same predictor drawing outlines from `source`.
+    pub fn with_outline_source(mut self, source: OutlineSource) -> Self {
+        self.source = source;
+        self
+    }
+
+    /// The network's configuration.
+    pub fn config(&self) -> &PersonalTailorConfig {
+        self.inner.config()
+    }
+
+    /// Encodes a flat `[x, y, z, ...]` cloud in cm; the result serves any number of prompts.
+    pub fn encode(&self, points_cm: &[f32]) -> Result<EncodedScan, PredictError> {
+        if points_cm.len() < 3 * 16 || !points_cm.len().is_multiple_of(3) {
+            return Err(PredictError(format!(
+                "a scan needs at least 16 points, this one has {}",
+                points_cm.len() / 3
+            )));
+        }
+        if points_cm.iter().any(|v| !v.is_finite()) {
+            return Err(PredictError(
+                "the scan has points that are not finite".into(),
+            ));
+        }
+        Ok(self.inner.encode(points_cm))
+    }
+
+    /// The pattern of `scan` under `prompt`.
+    pub async fn predict(
+        &self,
+        scan: &EncodedScan,
+        prompt: &Prompt,
+    ) -> Result<PredictedPattern, PredictError> {
+        let prediction = self.inner.decode(scan, prompt).await?;
+        Ok(prediction_to_pattern(prediction, prompt, self.source))
+    }
+}
+
+/// The pattern of `prediction`: a panel for every prompted slot whose confidence passes the
+/// decision threshold and whose outline (from `source`, falling back to the other source)
+/// exists, placed by its rotation and translation, with the predicted stitches between edges
+/// that both exist.
+pub fn prediction_to_pattern(
+    prediction: Prediction,
+    prompt: &Prompt,
+    source: OutlineSource,
+) -> PredictedPattern {
+    let slots = prediction.confidences.len();
+    let side = prediction.mask_size;
+    let per_mask = prediction.mask_channels * side * side;
+    let mut pattern = Pattern::default();
+    pattern
+        .properties
+        .insert("units_in_meter".into(), json!(100));
+    pattern
+        .properties
+        .insert("curvature_coords".into(), json!("relative"));
+    pattern
+        .properties
+        .insert("normalize_panel_translation".into(), json!(false));
+    pattern
+        .properties
+        .insert("normalized_edge_loops".into(), json!(true));
+    let mut panel_slots = Vec::new();
+    let mut outline_sources = Vec::new();
+    let mut edge_maps: Vec<Option<Vec<Option<usize>>>> = vec![None; slots];
+    for (slot, edge_map_of_slot) in edge_maps.iter_mut().enumerate() {
+        let asked = !matches!(prompt.slots.get(slot), Some(SlotPrompt::Inactive) | None);
+        if !asked || prediction.confidences[slot] < DECISION_THRESHOLD {
+            continue;
+        }
+        let learned = prediction.outlines.as_ref().and_then(|o| {
+            let e = o.max_edges;
+            let exists: Vec<bool> = o.edge_probabilities[slot * e..(slot + 1) * e]
+                .iter()
+                .map(|p| *p >= DECISION_THRESHOLD)
+                .collect();
+            learned_panel(&o.edges[slot * e * 4..(slot + 1) * e * 4], &exists)
+                .map(|panel| (panel, exists))
+        });
+        let from_mask = || {
+            mask_panel(
+                &prediction.masks[slot * per_mask..(slot + 1) * per_mask],
+                side,
+            )
+        };
+        let chosen = match (source, &learned) {
+            (OutlineSource::Learned, Some((panel, _))) => Some((panel.clone(), source)),
+            _ => from_mask()
+                .map(|panel| (panel, OutlineSource::Mask))
+                .or_else(|| {
+                    learned
+                        .as_ref()
+                        .map(|(p, _)| (p.clone(), OutlineSource::Learned))
+                }),
+        };
+        let Some((mut panel, used)) = chosen else {
+            continue;
+        };
+        outline_sources.push(used);
+        *edge_map_of_slot = learned
+            .as_ref()
+            .map(|(learned_panel, exists)| edge_map(learned_panel, exists, &panel));
+        place(
+            &mut panel,
+            prediction.rotations[slot],
+            prediction.translations[slot],
+        );
+        let name = CLASS_SLOTS
+            .get(slot)
+            .map_or_else(|| format!("panel_{slot}"), |c| c.0.to_string());
+        panel.label = None;
+        pattern.panels.insert(name.clone(), panel);
+        panel_slots.push((name, slot));
+    }
+    let edges_per_slot = prediction.outlines.as_ref().map_or(1, |o| o.max_edges);
+    let side_of = |flat: usize| -> Option<StitchSide> {
+        let (slot, edge) = (flat / edges_per_slot, flat % edges_per_slot);
+        let edge = (*edge_maps.get(slot)?.as_ref()?.get(edge)?)?;
+        let name = &panel_slots.iter().find(|(_, s)| *s == slot)?.0;
+        Some(StitchSide::new(name.clone(), edge))
+    };
+    let mut used = std::collections::HashSet::new();
+    for stitch in &prediction.stitches {
+        if let (Some(a), Some(b)) = (side_of(stitch.first), side_of(stitch.second)) {
+            let (ka, kb) = ((a.panel.clone(), a.edge), (b.panel.clone(), b.edge));
+            if ka != kb && !used.contains(&ka) && !used.contains(&kb) {
+                used.insert(ka);
+                used.insert(kb);
+                pattern.stitches.push(Stitch::new(a, b));
+            }
+        }
+    }
+    pattern.panel_order = Some(panel_slots.iter().map(|(n, _)| n.clone()).collect());
+    PredictedPattern {
+        pattern,
+        panel_slots,
+        outline_sources,
+        confidences: prediction.confidences.clone(),
+        prediction,
+    }
+}
+
+/// For each of the learned loop's `E` edge slots, the index of the matching edge of `target`:
+/// the same index when `target` is the learned panel's own loop, otherwise the target edge whose
+/// midpoint is nearest (both panels are centred on their bounding boxes).
+fn edge_map(learned: &Panel, exists: &[bool], target: &Panel) -> Vec<Option<usize>> {
+    let midpoints = |panel: &Panel| -> Vec<Point> {
+        (0..panel.edges.len())
+            .map(|k| {
+                let (a, b) = panel.edge_points(k);
+                a.midpoint(b)
+            })
+            .collect()
+    };
+    let (ours, theirs) = (midpoints(learned), midpoints(target));
+    let same = learned == target;
+    let mut compact = 0;
+    exists
+        .iter()
+        .map(|&e| {
+            if !e {
+                return None;
+            }
+            let k = compact;
+            compact += 1;
+            if same {
+                return Some(k);
+            }
+            let m = ours.get(k)?;
+            theirs
+                .iter()
+                .enumerate()
+                .min_by(|a, b| a.1.distance(*m).total_cmp(&b.1.distance(*m)))
+                .map(|(index, _)| index)
+        })
+        .collect()
+}
+
+/// Places a panel centred on its bounding box so that the box centre lands at `translation`
+/// (cm), rotated by the quaternion `rotation` (the format's `R·p + t`, t being that centre).
+fn place(panel: &mut Panel, rotation: [f32; 4], translation: [f32; 3]) {
+    panel.rotation = quaternion_to_euler_xyz(rotation);
+    panel.translation = translation.map(f64::from);
+}

@@ -1,0 +1,316 @@
+//! `tailor eval --data DIR --weights WEIGHTS [--json OUT]`: the evaluation table.
+//!
+//! For the seen and unseen test splits: Panel L2, #Panels, #Edges, Rot L2, Transl L2 and stitch
+//! precision and recall, with each garment's own panels prompted by text and by sketches of
+//! their outlines, outlines from the masks and from the learned head; with every slot prompted
+//! ("no instruction", the network alone deciding the panels); and the personalization Panel IoU
+//! of the paper's 6 transfer cases before and after the prompt.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use futures_executor::block_on;
+use indicatif::ProgressBar;
+use model::Device;
+use model::dataset::{decode_points, load_example, resample_points, split_items};
+use model::predictor::{Prompt, SlotPrompt};
+use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
+use pattern::Pattern;
+use predict::{OutlineSource, PatternPredictor, PredictedPattern, prediction_to_pattern};
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::SeedableRng;
+use serde_json::{Value, json};
+
+use crate::evaluation::{Tally, TruthPanel, panel_iou};
+
+/// Arguments of `tailor eval`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The dataset folder (from `tailor datagen`).
+    #[arg(long)]
+    data: PathBuf,
+    /// The trained weights; the configuration is read from `<weights>.config.json` beside them.
+    #[arg(long)]
+    weights: PathBuf,
+    /// Write the table as JSON here too.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Evaluate at most this many garments per split.
+    #[arg(long)]
+    limit: Option<usize>,
+    /// The splits evaluated.
+    #[arg(long, num_args = 1.., default_values_t = ["test_seen".to_string(), "test_unseen".to_string()])]
+    splits: Vec<String>,
+}
+
+/// One test garment read from the dataset.
+struct TestItem {
+    garment_type: String,
+    points: Vec<f32>,
+    truth: Vec<TruthPanel>,
+    presence: Vec<bool>,
+    stitches: Vec<(usize, usize)>,
+    sketches: Vec<Option<Vec<[f32; 3]>>>,
+}
+
+/// The transfer cases of the personalization table: (scan's type, prompted type).
+const TRANSFERS: [(&str, &str); 6] = [
+    ("jacket", "tee"),
+    ("tee", "jacket"),
+    ("jumpsuit", "dress"),
+    ("dress", "jumpsuit"),
+    ("jacket", "jacket_sleeveless"),
+    ("jacket_sleeveless", "jacket"),
+];
+
+/// Runs the command.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let predictor = load_predictor(&args.weights)?;
+    let config = predictor.config().clone();
+    let mut table = serde_json::Map::new();
+    let mut items_by_type: BTreeMap<String, Vec<TestItem>> = BTreeMap::new();
+    for split in &args.splits {
+        let mut dirs = split_items(&args.data, split)?;
+        if let Some(limit) = args.limit {
+            dirs.truncate(limit);
+        }
+        let bar = ProgressBar::new(dirs.len() as u64);
+        let mut tallies: BTreeMap<String, Tally> = BTreeMap::new();
+        for dir in &dirs {
+            let item = read_item(dir, &config)?;
+            let scan = predictor.encode(&item.points)?;
+            let prompts = [
+                ("text", Prompt::text(&to_array(&item.presence))),
+                ("sketch", sketch_prompt(&item)),
+                ("no_instruction", Prompt::all_text()),
+            ];
+            for (name, prompt) in &prompts {
+                let prediction = block_on(predictor.predict(&scan, prompt))?.prediction;
+                for (source_name, source) in [
+                    ("mask", OutlineSource::Mask),
+                    ("learned", OutlineSource::Learned),
+                ] {
+                    let pattern = prediction_to_pattern(prediction.clone(), prompt, source);
+                    tallies
+                        .entry(format!("{name}/{source_name}"))
+                        .or_default()
+                        .add(&pattern, source, &item.truth, &item.stitches);
+                }
+            }
+            items_by_type
+                .entry(item.garment_type.clone())
+                .or_default()
+                .push(item);
+            bar.inc(1);
+        }
+        bar.finish_and_clear();
+        let summaries: serde_json::Map<String, Value> = tallies
+            .iter()
+            .map(|(k, t)| {
+                (
+                    k.clone(),
+                    serde_json::to_value(t.summary()).unwrap_or_default(),
+                )
+            })
+            .collect();
+        print_split(split, &summaries);
+        table.insert(split.clone(), Value::Object(summaries));
+    }
+    let personalization = personalize(&predictor, &items_by_type)?;
+    print_personalization(&personalization);
+    table.insert("personalization".into(), personalization);
+    if let Some(path) = &args.json {
+        fs::write(path, serde_json::to_string_pretty(&Value::Object(table))?)
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The predictor of `weights` and the configuration beside them, on the CPU.
+pub fn load_predictor(weights: &Path) -> Result<PatternPredictor> {
+    let config_path = weights.with_extension("config.json");
+    let config = fs::read_to_string(&config_path)
+        .with_context(|| format!("reading {}", config_path.display()))?;
+    let bytes = fs::read(weights).with_context(|| format!("reading {}", weights.display()))?;
+    Ok(PatternPredictor::from_bytes(
+        &config,
+        &bytes,
+        Device::flex(),
+    )?)
+}
+
+fn to_array(flags: &[bool]) -> [bool; model::SLOT_COUNT] {
+    let mut out = [false; model::SLOT_COUNT];
+    for (o, f) in out.iter_mut().zip(flags) {
+        *o = *f;
+    }
+    out
+}
+
+/// Sketch prompts drawn from the garment's own outlines, text where a slot has none.
+fn sketch_prompt(item: &TestItem) -> Prompt {
+    Prompt {
+        slots: (0..model::SLOT_COUNT)
+            .map(|slot| match (&item.sketches[slot], item.presence[slot]) {
+                (Some(strokes), true) => SlotPrompt::Sketch(strokes.clone()),
+                (None, true) => SlotPrompt::Text,
+                _ => SlotPrompt::Inactive,
+            })
+            .collect(),
+    }
+}
+
+/// Reads a test garment: its cloud in cm, its ground-truth panels by slot, its stitches as the
+/// network's flat edge indices, and a seeded sketch of each panel.
+fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Result<TestItem> {
+    let example = load_example(dir, config)?;
+    let points_file = decode_points(&fs::read(dir.join("points.bin"))?)
+        .with_context(|| format!("{}: bad points.bin", dir.display()))?;
+    let meta: Value = serde_json::from_str(&fs::read_to_string(dir.join("meta.json"))?)?;
+    let pattern = Pattern::from_json(&fs::read_to_string(dir.join("pattern.json"))?)
+        .with_context(|| format!("{}: bad pattern.json", dir.display()))?;
+    let names: Vec<&str> = meta["panels"]
+        .as_array()
+        .map(|a| a.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    let slots: Vec<Option<usize>> = meta["slots"]
+        .as_array()
+        .map(|a| a.iter().map(|s| s.as_u64().map(|v| v as usize)).collect())
+        .unwrap_or_default();
+    let mut truth: Vec<TruthPanel> = Vec::new();
+    for (name, slot) in names.iter().zip(&slots) {
+        if let (Some(slot), Some(panel)) = (slot, pattern.panels.get(*name))
+            && !truth.iter().any(|t| t.slot == *slot)
+        {
+            truth.push(TruthPanel {
+                slot: *slot,
+                panel: panel.clone(),
+            });
+        }
+    }
+    let outline = example.outline.as_ref();
+    let seed = meta["seed"].as_u64().unwrap_or(0);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut random = || model::training_set::uniform(&mut rng);
+    let sketches = (0..model::SLOT_COUNT)
+        .map(|slot| {
+            let outline = outline?;
+            let e = outline.edge_mask.len() / model::SLOT_COUNT;
+            let polyline = outline_polyline(
+                &outline.edges[slot * e * 4..(slot + 1) * e * 4],
+                &outline.edge_mask[slot * e..(slot + 1) * e],
+            );
+            strokes_from_polyline(&jitter_polyline(&polyline, &mut random))
+        })
+        .collect();
+    Ok(TestItem {
+        garment_type: meta["type"].as_str().unwrap_or_default().to_string(),
+        points: resample_points(&points_file.positions, config.points),
+        truth,
+        presence: example.presence.clone(),
+        stitches: example.outline.map(|o| o.stitches).unwrap_or_default(),
+        sketches,
+    })
+}
+
+/// Panel IoU before (no instruction) and after the prompt (the target type's slots by text,
+/// or by sketches of a target garment's panels) for each transfer case, up to 10 scans each.
+fn personalize(
+    predictor: &PatternPredictor,
+    items_by_type: &BTreeMap<String, Vec<TestItem>>,
+) -> Result<Value> {
+    let mut cases = serde_json::Map::new();
+    let mut means = [0.0f64; 3];
+    let mut counted = 0usize;
+    for (from, to) in TRANSFERS {
+        let (Some(scans), Some(targets)) = (items_by_type.get(from), items_by_type.get(to)) else {
+            continue;
+        };
+        let mut sums = [0.0f64; 3];
+        let count = scans.len().min(10);
+        for (index, item) in scans.iter().take(count).enumerate() {
+            let target = &targets[index % targets.len()];
+            let scan = predictor.encode(&item.points)?;
+            let predict = |prompt: &Prompt| -> Result<PredictedPattern> {
+                Ok(block_on(predictor.predict(&scan, prompt))?)
+            };
+            let before = predict(&Prompt::all_text())?;
+            let text = predict(&Prompt::text(&to_array(&target.presence)))?;
+            let sketch = predict(&sketch_prompt(target))?;
+            for (sum, p) in sums.iter_mut().zip([&before, &text, &sketch]) {
+                *sum += panel_iou(p, &target.truth);
+            }
+        }
+        let [before, text, sketch] = sums.map(|s| s / count.max(1) as f64);
+        cases.insert(
+            format!("{from}->{to}"),
+            json!({"scans": count, "before": before, "after_text": text, "after_sketch": sketch}),
+        );
+        for (m, v) in means.iter_mut().zip([before, text, sketch]) {
+            *m += v;
+        }
+        counted += 1;
+    }
+    let [before, text, sketch] = means.map(|m| m / counted.max(1) as f64);
+    Ok(json!({
+        "cases": cases,
+        "mean": {"before": before, "after_text": text, "after_sketch": sketch},
+    }))
+}
+
+fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
+    println!("\n{split}");
+    println!(
+        "{:28} {:>6} {:>9} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7}",
+        "prompt/outline",
+        "n",
+        "PanelL2",
+        "#Panels",
+        "#Edges",
+        "RotL2",
+        "TranslL2",
+        "St.P",
+        "St.R",
+        "source"
+    );
+    for (key, s) in summaries {
+        let f = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
+        println!(
+            "{key:28} {:>6} {:>9.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}%",
+            s["patterns"],
+            f("panel_l2_cm"),
+            f("panels_pct"),
+            f("edges_pct"),
+            f("rotation_l2"),
+            f("translation_l2_cm"),
+            f("stitch_precision_pct"),
+            f("stitch_recall_pct"),
+            f("from_requested_source_pct")
+        );
+    }
+}
+
+fn print_personalization(value: &Value) {
+    println!("\npersonalization Panel IoU (before -> after text / after sketch)");
+    if let Some(cases) = value["cases"].as_object() {
+        for (case, v) in cases {
+            println!(
+                "{case:32} {:.3} -> {:.3} / {:.3}",
+                v["before"].as_f64().unwrap_or(0.0),
+                v["after_text"].as_f64().unwrap_or(0.0),
+                v["after_sketch"].as_f64().unwrap_or(0.0)
+            );
+        }
+    }
+    let m = &value["mean"];
+    println!(
+        "{:32} {:.3} -> {:.3} / {:.3}",
+        "mean",
+        m["before"].as_f64().unwrap_or(0.0),
+        m["after_text"].as_f64().unwrap_or(0.0),
+        m["after_sketch"].as_f64().unwrap_or(0.0)
+    );
+}

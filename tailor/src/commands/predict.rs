@@ -1,0 +1,101 @@
+//! `tailor predict SCAN.glb [--prompt TEXT] -o PATTERN.json [--svg OUT.svg]`: a scan's pattern.
+//!
+//! The same inference API as the web app: the scan is read and sampled, encoded once, decoded
+//! with every slot prompted (the network decides the panels), and, given a prompt, decoded
+//! again from the cached encoding under the instruction the prompt makes of that first result.
+
+use std::fs;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use design::{Instruction, interpret};
+use futures_executor::block_on;
+use model::predictor::Prompt;
+use pattern::export::svg::{SvgOptions, to_svg};
+use predict::{OutlineSource, instruction_prompt};
+use scan_import::{read_scan, sample_points};
+
+use super::eval::load_predictor;
+
+/// Arguments of `tailor predict`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The garment scan (.glb, or .gltf with embedded buffers).
+    scan: PathBuf,
+    /// A personalization prompt, such as "no sleeves" or "make it a dress".
+    #[arg(long)]
+    prompt: Option<String>,
+    /// Where the predicted pattern (JSON) goes.
+    #[arg(short = 'o', long = "out")]
+    out: PathBuf,
+    /// Also draw the pattern as SVG here.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+    /// The trained weights (their configuration is read from `<weights>.config.json`).
+    #[arg(long, default_value = "public/weights/personaltailor.bpk")]
+    weights: PathBuf,
+    /// Take panel outlines from the learned outline head instead of the masks.
+    #[arg(long)]
+    learned_outlines: bool,
+    /// The seed of the point sampling.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let bytes = fs::read(&args.scan).with_context(|| format!("reading {}", args.scan.display()))?;
+    let mesh = read_scan(&bytes).with_context(|| format!("{}", args.scan.display()))?;
+    for note in &mesh.notes {
+        eprintln!("note: {note}");
+    }
+    let source = if args.learned_outlines {
+        OutlineSource::Learned
+    } else {
+        OutlineSource::Mask
+    };
+    let predictor = load_predictor(&args.weights)?.with_outline_source(source);
+    let points: Vec<f32> = sample_points(&mesh, predictor.config().points, args.seed)
+        .into_iter()
+        .flatten()
+        .collect();
+    let scan = predictor.encode(&points)?;
+    let mut predicted = block_on(predictor.predict(&scan, &Prompt::all_text()))?;
+    if let Some(text) = &args.prompt {
+        let understood = interpret(text);
+        if !understood.unknown.is_empty() {
+            eprintln!("not understood: {}", understood.unknown.join(", "));
+        }
+        if understood.operations.is_empty() {
+            bail!("the prompt {text:?} names no garment or panel this network knows");
+        }
+        eprintln!("understood: {}", understood.describe());
+        let mut active = vec![false; model::SLOT_COUNT];
+        for (_, slot) in &predicted.panel_slots {
+            active[*slot] = true;
+        }
+        let instruction = understood.apply(&Instruction::from_active(&active));
+        predicted = block_on(predictor.predict(&scan, &instruction_prompt(&instruction)))?;
+    }
+    let pattern = &predicted.pattern;
+    fs::write(&args.out, pattern.to_json())
+        .with_context(|| format!("writing {}", args.out.display()))?;
+    if let Some(svg) = &args.svg {
+        fs::write(svg, to_svg(pattern, &SvgOptions::default()))
+            .with_context(|| format!("writing {}", svg.display()))?;
+    }
+    let names: Vec<&str> = predicted
+        .panel_slots
+        .iter()
+        .map(|(n, _)| n.as_str())
+        .collect();
+    println!(
+        "{} panels ({}), {} stitches -> {}",
+        names.len(),
+        names.join(", "),
+        pattern.stitches.len(),
+        args.out.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
