@@ -82,6 +82,7 @@ pub fn build_cloth(pattern: &Pattern, edge: f64) -> Result<Cloth, GarmentError> 
             edge_vertices.insert((name, e), ids);
         }
     }
+    let mut sewn = Vec::with_capacity(pattern.stitches.len());
     for (s, stitch) in pattern.stitches.iter().enumerate() {
         let [a, b] = &stitch.sides;
         let (Some(va), Some(vb)) = (
@@ -90,9 +91,11 @@ pub fn build_cloth(pattern: &Pattern, edge: f64) -> Result<Cloth, GarmentError> 
         ) else {
             return Err(GarmentError::BadStitch(s));
         };
-        cloth
-            .stitches
-            .extend(pair_vertices(&cloth.mesh.positions, va, vb));
+        sewn.push((va.as_slice(), vb.as_slice()));
+    }
+    let reversed = orient_stitches(&cloth.mesh.positions, &cloth.labels, &sewn);
+    for (&(va, vb), rev) in sewn.iter().zip(reversed) {
+        cloth.stitches.extend(pair_vertices(va, vb, rev));
     }
     Ok(cloth)
 }
@@ -147,9 +150,17 @@ fn segment_counts<'a>(
     counts
 }
 
-/// Pair two stitched edges' vertices, in the direction that puts the pairs closest in 3D.
-fn pair_vertices(x: &[Vec3], a: &[u32], b: &[u32]) -> Vec<[u32; 2]> {
-    let cost = |rev: bool| -> f32 {
+/// How many of the least clear-cut stitches [`orient_stitches`] decides jointly.
+const JOINT_STITCHES: usize = 10;
+
+/// For each stitched edge pair, whether the second edge runs against the first. Each stitch
+/// prefers the direction that puts its pairs closest in 3D, but where panels are placed far
+/// from where they end up (a hood above the head) that guess can twist a seam, so the least
+/// clear-cut stitches are decided jointly: the directions that glue the fewest distinct corners
+/// of one panel together (a twisted seam glues, say, the back's neck point to its shoulder
+/// point through the hood), then the closest.
+fn orient_stitches(x: &[Vec3], labels: &[u16], sewn: &[(&[u32], &[u32])]) -> Vec<bool> {
+    let cost = |a: &[u32], b: &[u32], rev: bool| -> f32 {
         a.iter()
             .enumerate()
             .map(|(i, &va)| {
@@ -158,7 +169,69 @@ fn pair_vertices(x: &[Vec3], a: &[u32], b: &[u32]) -> Vec<[u32; 2]> {
             })
             .sum()
     };
-    let rev = cost(true) < cost(false);
+    let costs: Vec<[f32; 2]> = sewn
+        .iter()
+        .map(|&(a, b)| [cost(a, b, false), cost(a, b, true)])
+        .collect();
+    let mut reversed: Vec<bool> = costs.iter().map(|c| c[1] < c[0]).collect();
+    let mut order: Vec<usize> = (0..sewn.len()).collect();
+    let clarity = |c: &[f32; 2]| (c[0] - c[1]).abs() / (c[0] + c[1]).max(1e-6);
+    order.sort_by(|&i, &j| clarity(&costs[i]).total_cmp(&clarity(&costs[j])));
+    let open = &order[..order.len().min(JOINT_STITCHES)];
+    let mut best = (usize::MAX, f32::INFINITY, 0u32);
+    for choice in 0..1u32 << open.len() {
+        let mut trial = reversed.clone();
+        let mut total = 0.0;
+        for (bit, &s) in open.iter().enumerate() {
+            trial[s] = (choice >> bit) & 1 == 1;
+            total += costs[s][usize::from(trial[s])];
+        }
+        let glued = glued_corners(labels, sewn, &trial);
+        if (glued, total) < (best.0, best.1) {
+            best = (glued, total, choice);
+        }
+    }
+    for (bit, &s) in open.iter().enumerate() {
+        reversed[s] = (best.2 >> bit) & 1 == 1;
+    }
+    reversed
+}
+
+/// How many distinct corners of one panel the stitches, in the given directions, glue together.
+fn glued_corners(labels: &[u16], sewn: &[(&[u32], &[u32])], reversed: &[bool]) -> usize {
+    let mut parent: HashMap<u32, u32> = HashMap::new();
+    fn root(parent: &mut HashMap<u32, u32>, i: u32) -> u32 {
+        let mut r = i;
+        while let Some(&p) = parent.get(&r).filter(|&&p| p != r) {
+            r = p;
+        }
+        parent.insert(i, r);
+        r
+    }
+    for (&(a, b), &rev) in sewn.iter().zip(reversed) {
+        let (b0, b1) = if rev {
+            (b[b.len() - 1], b[0])
+        } else {
+            (b[0], b[b.len() - 1])
+        };
+        for (p, q) in [(a[0], b0), (a[a.len() - 1], b1)] {
+            let (rp, rq) = (root(&mut parent, p), root(&mut parent, q));
+            if rp != rq {
+                parent.insert(rp.max(rq), rp.min(rq));
+            }
+        }
+    }
+    let corners: Vec<u32> = parent.keys().copied().collect();
+    let mut classes: HashMap<(u32, u16), Vec<u32>> = HashMap::new();
+    for c in corners {
+        let r = root(&mut parent, c);
+        classes.entry((r, labels[c as usize])).or_default().push(c);
+    }
+    classes.values().map(|c| c.len() - 1).sum()
+}
+
+/// Pair two stitched edges' vertices, the second edge backwards when `rev`.
+fn pair_vertices(a: &[u32], b: &[u32], rev: bool) -> Vec<[u32; 2]> {
     a.iter()
         .enumerate()
         .map(|(i, &va)| [va, if rev { b[b.len() - 1 - i] } else { b[i] }])
@@ -224,6 +297,38 @@ mod tests {
         let p = cloth.mesh.positions[back];
         assert!((p - Vec3::new(10.0, 0.0, -5.0)).length() < 1e-4, "{p:?}");
         assert!(cloth.labels.iter().all(|&l| l < 2));
+    }
+
+    #[test]
+    fn hood_seams_are_not_twisted() {
+        let hood = pattern::templates::template("tee_hood").unwrap();
+        let cloth = build_cloth(&hood, 2.5).unwrap();
+        let label = |name: &str| cloth.panel_names.iter().position(|n| n == name).unwrap() as u16;
+        let (front, rhood) = (label("front"), label("Rhood"));
+        let x = &cloth.mesh.positions;
+        let v_point = (0..x.len())
+            .filter(|&i| cloth.labels[i] == front)
+            .filter(|&i| x[i].x.abs() < 0.5)
+            .max_by(|&a, &b| x[a].y.total_cmp(&x[b].y))
+            .unwrap() as u32;
+        let partner = cloth
+            .stitches
+            .iter()
+            .find_map(|&[a, b]| match () {
+                _ if a == v_point => Some(b),
+                _ if b == v_point => Some(a),
+                _ => None,
+            })
+            .unwrap();
+        assert!([rhood, label("Lhood")].contains(&cloth.labels[partner as usize]));
+        let lowest_hood = (0..x.len())
+            .filter(|&i| cloth.labels[i] == cloth.labels[partner as usize])
+            .min_by(|&a, &b| x[a].y.total_cmp(&x[b].y))
+            .unwrap();
+        assert_eq!(
+            partner as usize, lowest_hood,
+            "the front's V-point is sewn to the hood's lowest point, not to its neck point"
+        );
     }
 
     #[test]

@@ -164,6 +164,18 @@ impl SdfGrid {
 
     /// The signed distance at `p`; points outside the grid get their distance to its box added.
     pub fn distance(&self, p: Vec3) -> f32 {
+        self.distance_and_gradient(p).0
+    }
+
+    /// The unit gradient of the distance at `p` (the outward surface normal near the surface).
+    pub fn gradient(&self, p: Vec3) -> Vec3 {
+        self.distance_and_gradient(p).1
+    }
+
+    /// The signed distance at `p` and its unit gradient, from one trilinear cell lookup (the
+    /// gradient is the interpolant's own, so it is exact for the distance returned). Outside the
+    /// grid the distance to its box is added and the gradient points away from the box.
+    pub fn distance_and_gradient(&self, p: Vec3) -> (f32, Vec3) {
         let g = (p - self.origin) / self.cell;
         let max = |d: usize| (d - 1) as f32;
         let c = Vec3::new(
@@ -171,34 +183,42 @@ impl SdfGrid {
             g.y.clamp(0.0, max(self.dims[1])),
             g.z.clamp(0.0, max(self.dims[2])),
         );
-        let outside = (g - c).length() * self.cell;
-        self.trilinear(c) + outside
+        let out = g - c;
+        let (d, grad) = self.trilinear(c);
+        if out == Vec3::ZERO {
+            return (d, grad.normalized());
+        }
+        (d + out.length() * self.cell, out.normalized())
     }
 
-    fn trilinear(&self, g: Vec3) -> f32 {
-        let i = (g.x.floor() as usize).min(self.dims[0] - 2);
-        let j = (g.y.floor() as usize).min(self.dims[1] - 2);
-        let k = (g.z.floor() as usize).min(self.dims[2] - 2);
+    /// The interpolated value at grid coordinates `g` (inside the grid) and its gradient per cm.
+    fn trilinear(&self, g: Vec3) -> (f32, Vec3) {
+        // `g` is clamped to the grid, so truncation is the floor.
+        let i = (g.x as usize).min(self.dims[0] - 2);
+        let j = (g.y as usize).min(self.dims[1] - 2);
+        let k = (g.z as usize).min(self.dims[2] - 2);
         let (fx, fy, fz) = (g.x - i as f32, g.y - j as f32, g.z - k as f32);
-        let v = |a, b, c| self.values[self.index(i + a, j + b, k + c)];
+        let sx = 1;
+        let sy = self.dims[0];
+        let sz = self.dims[0] * self.dims[1];
+        let n = self.index(i, j, k);
+        let v = &self.values;
+        let (v000, v100) = (v[n], v[n + sx]);
+        let (v010, v110) = (v[n + sy], v[n + sx + sy]);
+        let (v001, v101) = (v[n + sz], v[n + sx + sz]);
+        let (v011, v111) = (v[n + sy + sz], v[n + sx + sy + sz]);
         let lerp = |a: f32, b: f32, t: f32| a + (b - a) * t;
-        let x00 = lerp(v(0, 0, 0), v(1, 0, 0), fx);
-        let x10 = lerp(v(0, 1, 0), v(1, 1, 0), fx);
-        let x01 = lerp(v(0, 0, 1), v(1, 0, 1), fx);
-        let x11 = lerp(v(0, 1, 1), v(1, 1, 1), fx);
-        lerp(lerp(x00, x10, fy), lerp(x01, x11, fy), fz)
-    }
-
-    /// The unit gradient of the distance at `p` (the outward surface normal near the surface).
-    pub fn gradient(&self, p: Vec3) -> Vec3 {
-        let h = 0.5 * self.cell;
-        let d = |o: Vec3| self.distance(p + o) - self.distance(p - o);
-        Vec3::new(
-            d(Vec3::new(h, 0.0, 0.0)),
-            d(Vec3::new(0.0, h, 0.0)),
-            d(Vec3::new(0.0, 0.0, h)),
-        )
-        .normalized()
+        let x00 = lerp(v000, v100, fx);
+        let x10 = lerp(v010, v110, fx);
+        let x01 = lerp(v001, v101, fx);
+        let x11 = lerp(v011, v111, fx);
+        let y0 = lerp(x00, x10, fy);
+        let y1 = lerp(x01, x11, fy);
+        let dx0 = lerp(v100 - v000, v110 - v010, fy);
+        let dx1 = lerp(v101 - v001, v111 - v011, fy);
+        let gradient =
+            Vec3::new(lerp(dx0, dx1, fz), lerp(x10 - x00, x11 - x01, fz), y1 - y0) / self.cell;
+        (lerp(y0, y1, fz), gradient)
     }
 }
 
@@ -282,5 +302,28 @@ pub(crate) mod tests {
         let grid = SdfGrid::build(&sphere(10.0, 24, 48), 1.0, 4.0);
         let n = grid.gradient(Vec3::new(0.0, 0.0, 9.0));
         assert!(n.dot(Vec3::new(0.0, 0.0, 1.0)) > 0.98, "{n:?}");
+        let far = grid.gradient(Vec3::new(0.0, -40.0, 0.0));
+        assert!(far.dot(Vec3::new(0.0, -1.0, 0.0)) > 0.99, "{far:?}");
+    }
+
+    #[test]
+    fn gradient_matches_finite_differences_of_the_distance() {
+        let grid = SdfGrid::build(&sphere(10.0, 24, 48), 1.0, 4.0);
+        for p in [Vec3::new(3.3, 7.1, 5.2), Vec3::new(-6.4, -2.2, 8.7)] {
+            let (d, n) = grid.distance_and_gradient(p);
+            assert_eq!(d, grid.distance(p));
+            let h = 0.01;
+            let fd = Vec3::new(
+                grid.distance(p + Vec3::new(h, 0.0, 0.0))
+                    - grid.distance(p - Vec3::new(h, 0.0, 0.0)),
+                grid.distance(p + Vec3::new(0.0, h, 0.0))
+                    - grid.distance(p - Vec3::new(0.0, h, 0.0)),
+                grid.distance(p + Vec3::new(0.0, 0.0, h))
+                    - grid.distance(p - Vec3::new(0.0, 0.0, h)),
+            )
+            .normalized();
+            assert!(n.dot(fd) > 0.999, "{p:?}: {n:?} vs {fd:?}");
+            assert!(n.dot(p.normalized()) > 0.97, "{p:?}: {n:?}");
+        }
     }
 }

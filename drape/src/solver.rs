@@ -157,7 +157,13 @@ pub struct Simulation {
     prev: Vec<Vec3>,
     /// Inverse masses scaled for contact while draping (see `SimParams::contact_weight`).
     wc: Vec<f32>,
+    /// Whether each particle was within [`CONTACT_MARGIN`] of the collision offset when the body
+    /// was last checked.
+    near: Vec<bool>,
 }
+
+/// How far (cm) beyond the collision offset a particle still counts as touching the body.
+const CONTACT_MARGIN: f32 = 0.3;
 
 impl Simulation {
     /// A simulation of `cloth` starting at rest in its current (flat, placed) shape.
@@ -184,6 +190,7 @@ impl Simulation {
             v: vec![Vec3::ZERO; x.len()],
             w: vec![1.0; x.len()],
             wc: vec![1.0; x.len()],
+            near: vec![false; x.len()],
             prev: x.clone(),
             x,
             stretch,
@@ -231,17 +238,14 @@ impl Simulation {
                     self.x[i] += self.v[i] * dt;
                 }
             }
-            let mut weights = std::mem::take(&mut self.wc);
-            weights.clone_from(&self.w);
-            if let (Phase::Drape, Some(sdf)) = (phase, body) {
-                let margin = p.collision_offset + 0.3;
-                for (i, w) in weights.iter_mut().enumerate() {
-                    if sdf.distance(self.x[i]) < margin {
-                        *w *= p.contact_weight;
-                    }
-                }
+            let contact = matches!(phase, Phase::Drape) && body.is_some();
+            for ((wc, &w), &near) in self.wc.iter_mut().zip(&self.w).zip(&self.near) {
+                *wc = if contact && near {
+                    w * p.contact_weight
+                } else {
+                    w
+                };
             }
-            let weights = &weights;
             let share = match phase {
                 Phase::Sew(start) => {
                     let t = (step + 1) as f32 / substeps as f32;
@@ -249,29 +253,31 @@ impl Simulation {
                 }
                 Phase::Drape => None,
             };
-            for _ in 0..p.iterations {
+            let margin = p.collision_offset + CONTACT_MARGIN;
+            for iteration in 0..p.iterations {
                 if let Some(share) = share {
                     for s in &self.stitches {
-                        s.project(&mut self.x, weights, share, p.stitch_alpha);
+                        s.project(&mut self.x, &self.wc, share, p.stitch_alpha);
                     }
                 }
                 for c in &self.stretch {
                     c.project_relaxed(
                         &mut self.x,
-                        weights,
+                        &self.wc,
                         stretch_alpha,
                         p.compress_alpha,
                         p.over_relaxation,
                     );
                 }
                 for c in &self.bend {
-                    c.project(&mut self.x, weights, p.bend_alpha);
+                    c.project(&mut self.x, &self.wc, p.bend_alpha);
                 }
-                if let Some(sdf) = body {
-                    self.collide(sdf, p.collision_offset, friction);
+                // Colliding once per substep, after the last pass, keeps the cloth out of the
+                // body as well as colliding after every pass did, at half the distance lookups.
+                if let (Some(sdf), true) = (body, iteration + 1 == p.iterations) {
+                    self.collide(sdf, p.collision_offset, friction, margin);
                 }
             }
-            self.wc = weights.clone();
             let cap = match phase {
                 Phase::Sew(_) => f32::INFINITY,
                 Phase::Drape => p.max_speed,
@@ -319,7 +325,12 @@ impl Simulation {
                 self.x[b] -= n * (dl * wb);
             }
             if let Some(sdf) = body {
-                self.collide(sdf, p.collision_offset, 0.0);
+                self.collide(
+                    sdf,
+                    p.collision_offset,
+                    0.0,
+                    p.collision_offset + CONTACT_MARGIN,
+                );
             }
             if worst <= p.strain_limit + 0.01 {
                 break;
@@ -401,16 +412,16 @@ impl Simulation {
     /// with `friction` > 0, position-based Coulomb friction (Macklin et al. 2014) then cancels
     /// the substep's tangential motion when it is under `friction` times the push (static), and
     /// shortens it by that much otherwise (kinetic).
-    fn collide(&mut self, sdf: &SdfGrid, offset: f32, friction: f32) {
+    fn collide(&mut self, sdf: &SdfGrid, offset: f32, friction: f32, margin: f32) {
         for i in 0..self.x.len() {
             if self.w[i] == 0.0 {
                 continue;
             }
-            let d = sdf.distance(self.x[i]);
+            let (d, n) = sdf.distance_and_gradient(self.x[i]);
+            self.near[i] = d < margin;
             if d >= offset {
                 continue;
             }
-            let n = sdf.gradient(self.x[i]);
             let push = offset - d;
             self.x[i] += n * push;
             if friction > 0.0 {
