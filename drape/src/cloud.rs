@@ -13,6 +13,8 @@ pub struct PointCloud {
     pub points: Vec<Vec3>,
     /// The panel of each point, as an index into the cloth's `panel_names`.
     pub labels: Vec<u16>,
+    /// The unit normal of the surface at each point; empty for clouds read from files.
+    pub normals: Vec<Vec3>,
 }
 
 /// `n` points drawn uniformly by area over the cloth's triangles, deterministic by `seed`.
@@ -40,6 +42,7 @@ pub fn sample_surface(cloth: &Cloth, n: usize, seed: u64) -> PointCloud {
             (u, v) = (1.0 - u, 1.0 - v);
         }
         cloud.points.push(a + (b - a) * u + (c - a) * v);
+        cloud.normals.push((b - a).cross(c - a).normalized());
         cloud
             .labels
             .push(cloth.labels[mesh.triangles[t][0] as usize]);
@@ -68,6 +71,7 @@ mod tests {
                 .iter()
                 .all(|p| p.x.abs() <= 5.0 && p.z.abs() <= 5.0 && p.y == 0.0)
         );
+        assert!(cloud.normals.iter().all(|n| n.y.abs() > 0.999));
         let left = cloud.points.iter().filter(|p| p.x < 0.0).count() as f32 / 4000.0;
         assert!(
             (left - 0.5).abs() < 0.03,

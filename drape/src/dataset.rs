@@ -12,7 +12,8 @@
 //!   it was accepted, the seed and attempt used, the panels and their class slots, the quality
 //!   figures and every rejected attempt with its reasons.
 //! - `splits/{train,valid,test_seen,test_unseen}.txt`: accepted item folders, one per line.
-//! - `stats.json`: per type, items, attempts, rejections by reason; throughput.
+//! - `stats.json`: per type, items, attempts, rejections by reason and the share of points the
+//!   scans keep; throughput.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -38,6 +39,8 @@ pub struct DatagenConfig {
     pub out: PathBuf,
     /// Items per garment type.
     pub per_type: usize,
+    /// Items per unseen garment type (test only), when it differs from `per_type`.
+    pub per_unseen: Option<usize>,
     /// The run's seed; every item's seed derives from it.
     pub seed: u64,
     /// The garment types (template names).
@@ -60,6 +63,7 @@ impl DatagenConfig {
         DatagenConfig {
             out: out.into(),
             per_type,
+            per_unseen: None,
             seed,
             types: templates::GARMENT_TYPES
                 .iter()
@@ -70,6 +74,14 @@ impl DatagenConfig {
             pose: BodyPose::TPose,
             drape: DrapeParams::default(),
             scan: ScanParams::default(),
+        }
+    }
+
+    /// How many items of `garment_type` the run makes.
+    pub fn items_of_type(&self, garment_type: &str) -> usize {
+        match self.per_unseen {
+            Some(n) if templates::UNSEEN_TYPES.contains(&garment_type) => n,
+            _ => self.per_type,
         }
     }
 }
@@ -192,6 +204,7 @@ pub fn generate_item(
             .collect();
         let full = sample_surface(cloth, cfg.points, seed);
         let seen = scan(&full, &[&cloth.mesh, &body.mesh], &cfg.scan, seed ^ 1);
+        let kept_share = seen.points.len() as f64 / full.points.len().max(1) as f64;
         let label = |c: crate::cloud::PointCloud| LabelledCloud {
             slots: c.labels.iter().map(|&l| slots[l as usize]).collect(),
             cloud: c,
@@ -213,7 +226,7 @@ pub fn generate_item(
                     "vertices": cloth.mesh.positions.len()},
             "body_waist_cm": crate::body::waistband_of(&pattern)
                 .map(|(y, _)| crate::body::girth_at(&body.mesh, y.round())),
-            "drape_ms": drape_ms, "rejected": rejected,
+            "scan_kept_share": kept_share, "drape_ms": drape_ms, "rejected": rejected,
         });
         fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;
         return Ok(meta);
@@ -234,9 +247,10 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
     fs::write(
         cfg.out.join("manifest.json"),
         serde_json::to_string_pretty(&json!({
-            "format_version": 2, "seed": cfg.seed, "per_type": cfg.per_type, "types": cfg.types,
+            "format_version": 2, "seed": cfg.seed, "per_type": cfg.per_type, "per_unseen": cfg.items_of_type("dress"), "types": cfg.types,
             "points": cfg.points, "attempts": cfg.attempts, "body": cfg.pose.name(),
-            "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_noise_cm": cfg.scan.noise,
+            "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_elevation_deg": cfg.scan.elevation,
+            "scan_max_incidence_deg": cfg.scan.max_incidence, "scan_noise_cm": cfg.scan.noise,
             "point_files": "PTPC v1: magic, u32 version, u32 n, n*3 f32 cm, n u16 panel, n u8 slot",
             "mask_files": "PTMK v1: magic, u32 version, u32 panels, u32 channels (fill, corners), u32 height, u32 width; per panel u8 slot, u8 0, u16 panel, u16 row0, col0, rows, cols, channels*rows*cols u8 (value*255), 0 outside the crop",
             "mask_frame": {"size": pattern::mask::MASK_SIZE, "cm_per_pixel": pattern::mask::CM_PER_PIXEL},
@@ -246,7 +260,7 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
     let items: Vec<(String, usize)> = cfg
         .types
         .iter()
-        .flat_map(|t| (0..cfg.per_type).map(move |i| (t.clone(), i)))
+        .flat_map(|t| (0..cfg.items_of_type(t)).map(move |i| (t.clone(), i)))
         .collect();
     let bar = if progress {
         ProgressBar::new(items.len() as u64)
@@ -310,10 +324,12 @@ pub fn summarize(metas: &[Value], elapsed_s: f64) -> Value {
     let mut per_type: BTreeMap<String, Value> = BTreeMap::new();
     let (mut drapes, mut drape_ms) = (0usize, 0.0f64);
     let mut accepted_total = 0;
+    let mut kept_sum = 0.0;
     for m in metas {
         let t = m["type"].as_str().unwrap_or("?").to_string();
         let e = per_type.entry(t).or_insert_with(|| {
-            json!({"items": 0, "accepted": 0, "attempts": 0, "rejected_attempts": 0, "reasons": {}})
+            json!({"items": 0, "accepted": 0, "attempts": 0, "rejected_attempts": 0, "reasons": {},
+                   "scan_kept_sum": 0.0})
         });
         let rejected = m["rejected"].as_array().cloned().unwrap_or_default();
         let accepted = m["accepted"] == true;
@@ -331,6 +347,10 @@ pub fn summarize(metas: &[Value], elapsed_s: f64) -> Value {
                 reasons[k] = json!(reasons[k].as_u64().unwrap_or(0) + 1);
             }
         }
+        if let Some(k) = m["scan_kept_share"].as_f64() {
+            e["scan_kept_sum"] = json!(e["scan_kept_sum"].as_f64().unwrap_or(0.0) + k);
+            kept_sum += k;
+        }
         for ms in m["drape_ms"].as_array().into_iter().flatten() {
             drapes += 1;
             drape_ms += ms.as_f64().unwrap_or(0.0);
@@ -339,10 +359,17 @@ pub fn summarize(metas: &[Value], elapsed_s: f64) -> Value {
     for v in per_type.values_mut() {
         let attempts = v["attempts"].as_f64().unwrap_or(0.0).max(1.0);
         v["rejection_rate"] = json!(v["rejected_attempts"].as_f64().unwrap_or(0.0) / attempts);
+        let kept = v["scan_kept_sum"].as_f64().unwrap_or(0.0);
+        let accepted = v["accepted"].as_f64().unwrap_or(0.0).max(1.0);
+        v["scan_kept_share"] = json!(kept / accepted);
+        if let Some(o) = v.as_object_mut() {
+            o.remove("scan_kept_sum");
+        }
     }
     json!({
         "items": metas.len(), "accepted": accepted_total, "drapes": drapes,
         "mean_drape_ms": drape_ms / drapes.max(1) as f64,
+        "scan_kept_share": kept_sum / accepted_total.max(1) as f64,
         "elapsed_s": elapsed_s,
         "accepted_per_minute": accepted_total as f64 / elapsed_s.max(1e-9) * 60.0,
         "drapes_per_minute": drapes as f64 / elapsed_s.max(1e-9) * 60.0,
@@ -375,13 +402,15 @@ mod tests {
     #[test]
     fn summary_counts_rejections_by_type_and_reason() {
         let metas = vec![
-            json!({"type": "tee", "accepted": true, "drape_ms": [10.0, 20.0],
+            json!({"type": "tee", "accepted": true, "drape_ms": [10.0, 20.0], "scan_kept_share": 0.75,
                    "rejected": [{"kinds": ["stretched", "inside_body"]}]}),
             json!({"type": "tee", "accepted": false, "drape_ms": [30.0], "rejected": [{"kinds": ["stretched"]}]}),
         ];
         let s = summarize(&metas, 60.0);
         assert_eq!(s["accepted"], 1);
         assert_eq!(s["mean_drape_ms"], 20.0);
+        assert_eq!(s["scan_kept_share"], 0.75);
+        assert_eq!(s["per_type"]["tee"]["scan_kept_share"], 0.75);
         let tee = &s["per_type"]["tee"];
         assert_eq!(tee["attempts"], 3);
         assert_eq!(tee["reasons"]["stretched"], 2);

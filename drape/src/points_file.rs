@@ -75,7 +75,11 @@ pub fn decode(bytes: &[u8]) -> Result<LabelledCloud, PointsFileError> {
         .map(|k| u16::from_le_bytes([bytes[lo + 2 * k], bytes[lo + 2 * k + 1]]))
         .collect();
     Ok(LabelledCloud {
-        cloud: PointCloud { points, labels },
+        cloud: PointCloud {
+            points,
+            labels,
+            normals: Vec::new(),
+        },
         slots: bytes[lo + 2 * n..].to_vec(),
     })
 }
@@ -90,6 +94,7 @@ mod tests {
             cloud: PointCloud {
                 points: vec![Vec3::new(1.0, -2.5, 3.25), Vec3::new(0.0, 10.0, -7.0)],
                 labels: vec![0, 3],
+                normals: Vec::new(),
             },
             slots: vec![4, NO_SLOT],
         };

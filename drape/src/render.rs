@@ -40,6 +40,7 @@ pub fn render_views(body: &TriMesh, cloth: &Cloth, yaws: &[f32], size: u32) -> R
     for (k, &yaw) in yaws.iter().enumerate() {
         let view = View {
             yaw: yaw.to_radians(),
+            pitch: 0.0,
             centre,
             scale: size as f32 / (2.0 * radius),
             size,
@@ -58,6 +59,8 @@ pub fn render_views(body: &TriMesh, cloth: &Cloth, yaws: &[f32], size: u32) -> R
 pub(crate) struct View {
     /// The view's turn about y (radians; 0 looks at the front, along -z).
     pub yaw: f32,
+    /// How far (radians) the view looks down from the horizontal.
+    pub pitch: f32,
     /// The world point at the picture's centre.
     pub centre: Vec3,
     /// Pixels per cm.
@@ -73,10 +76,19 @@ impl View {
     pub fn project(&self, p: Vec3) -> Vec3 {
         let q = p - self.centre;
         let (s, c) = self.yaw.sin_cos();
+        let (ps, pc) = self.pitch.sin_cos();
         let x = c * q.x - s * q.z;
         let z = s * q.x + c * q.z;
+        let (y, z) = (pc * q.y - ps * z, ps * q.y + pc * z);
         let half = self.size as f32 / 2.0;
-        Vec3::new(half + x * self.scale, half - q.y * self.scale, z)
+        Vec3::new(half + x * self.scale, half - y * self.scale, z)
+    }
+
+    /// The unit world direction towards the viewer.
+    pub fn towards_viewer(&self) -> Vec3 {
+        let (s, c) = self.yaw.sin_cos();
+        let (ps, pc) = self.pitch.sin_cos();
+        Vec3::new(s * pc, ps, c * pc)
     }
 
     fn draw(

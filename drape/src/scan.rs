@@ -11,8 +11,14 @@ use crate::vec3::Vec3;
 /// Settings of a virtual scan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ScanParams {
-    /// How many cameras stand evenly round the body, looking horizontally at it.
+    /// How many cameras stand evenly round the body.
     pub cameras: u32,
+    /// How far (degrees) the cameras look down at the body from the horizontal.
+    pub elevation: f32,
+    /// The steepest angle (degrees) between a surface's normal and the direction to a camera at
+    /// which the camera still sees the surface: depth sensors lose surfaces seen edge-on, such as
+    /// the underside of a sleeve or the top of a shoulder from the side.
+    pub max_incidence: f32,
     /// The depth-map resolution of each camera (pixels per side).
     pub resolution: u32,
     /// How far (cm) behind the visible surface a point may lie and still count as seen.
@@ -25,6 +31,8 @@ impl Default for ScanParams {
     fn default() -> Self {
         ScanParams {
             cameras: 8,
+            elevation: 15.0,
+            max_incidence: 70.0,
             resolution: 256,
             depth_tolerance: 0.5,
             noise: 0.2,
@@ -32,7 +40,10 @@ impl Default for ScanParams {
     }
 }
 
-/// The points of `cloud` that some camera sees past the occluders (garment and body), with noise.
+/// The points of `cloud` that some camera sees past the occluders (garment and body), with
+/// noise. A point counts as seen when it is the nearest surface at its pixel (within the depth
+/// tolerance) and, where the cloud has normals, faces the camera within `max_incidence`
+/// (either side of the cloth, which is seen from inside through openings too).
 pub fn scan(
     cloud: &PointCloud,
     occluders: &[&TriMesh],
@@ -47,15 +58,18 @@ pub fn scan(
     }
     let centre = (lo + hi) * 0.5;
     let radius = ((hi - lo).length() * 0.5).max(1.0) * 1.05;
+    let facing = params.max_incidence.to_radians().cos();
     let mut seen = vec![false; cloud.points.len()];
     for k in 0..params.cameras {
         let view = View {
             yaw: std::f32::consts::TAU * k as f32 / params.cameras as f32,
+            pitch: params.elevation.to_radians(),
             centre,
             scale: params.resolution as f32 / (2.0 * radius),
             size: params.resolution,
             left: 0,
         };
+        let towards = view.towards_viewer();
         let mut depth = vec![f32::NEG_INFINITY; (params.resolution * params.resolution) as usize];
         for mesh in occluders {
             for t in 0..mesh.triangles.len() {
@@ -68,6 +82,14 @@ pub fn scan(
         }
         let max = params.resolution as f32 - 1.0;
         for (i, p) in cloud.points.iter().enumerate() {
+            if seen[i]
+                || cloud
+                    .normals
+                    .get(i)
+                    .is_some_and(|n| n.dot(towards).abs() < facing)
+            {
+                continue;
+            }
             let q = view.project(*p);
             let (x, y) = (q.x.floor(), q.y.floor());
             if x < 0.0 || y < 0.0 || x > max || y > max {
@@ -90,6 +112,9 @@ pub fn scan(
             let n = Vec3::new(gauss(), gauss(), gauss()) * params.noise;
             out.points.push(*p + n);
             out.labels.push(cloud.labels[i]);
+            if let Some(&normal) = cloud.normals.get(i) {
+                out.normals.push(normal);
+            }
         }
     }
     out
@@ -109,6 +134,7 @@ mod tests {
         }
         let front = sample_surface(&cloth, 500, 1);
         let mut cloud = front.clone();
+        cloud.normals.extend(front.normals.clone());
         let behind: Vec<Vec3> = front
             .points
             .iter()
@@ -149,5 +175,24 @@ mod tests {
             mean > 0.1 && mean < 0.6,
             "noise of about 0.2 cm per axis: {mean}"
         );
+    }
+
+    #[test]
+    fn surfaces_seen_edge_on_are_dropped() {
+        let floor = sheet(10, 2.0, 0.0);
+        let cloud = sample_surface(&floor, 400, 2);
+        let level = ScanParams {
+            elevation: 0.0,
+            noise: 0.0,
+            ..Default::default()
+        };
+        assert_eq!(scan(&cloud, &[&floor.mesh], &level, 1).points.len(), 0);
+        let above = ScanParams {
+            elevation: 30.0,
+            ..level
+        };
+        let seen = scan(&cloud, &[&floor.mesh], &above, 1);
+        assert_eq!(seen.points.len(), 400, "seen at 60 degrees from its normal");
+        assert_eq!(seen.normals.len(), 400);
     }
 }
