@@ -40,7 +40,7 @@ fn sample_then_validate_then_render() {
         String::from_utf8_lossy(&out.stdout)
     );
 
-    let (svg, dxf) = (scratch("tee.svg"), scratch("tee.dxf"));
+    let (svg, dxf, pdf) = (scratch("tee.svg"), scratch("tee.dxf"), scratch("tee.pdf"));
     let out = tailor(&[
         "render",
         sample.to_str().unwrap(),
@@ -48,6 +48,10 @@ fn sample_then_validate_then_render() {
         svg.to_str().unwrap(),
         "--dxf",
         dxf.to_str().unwrap(),
+        "--pdf",
+        pdf.to_str().unwrap(),
+        "--paper",
+        "letter",
         "--seam-allowance",
         "1.5",
     ]);
@@ -65,6 +69,13 @@ fn sample_then_validate_then_render() {
         std::fs::read_to_string(&dxf)
             .unwrap()
             .contains("Piece Name: front")
+    );
+    let pdf = std::fs::read(&pdf).unwrap();
+    assert!(pdf.starts_with(b"%PDF-1.4") && pdf.ends_with(b"%%EOF\n"));
+    let text = String::from_utf8_lossy(&pdf);
+    assert!(
+        text.contains("/MediaBox [0 0 612.00 792.00]"),
+        "US Letter pages"
     );
 }
 

@@ -50,16 +50,51 @@ fn drape_writes_a_glb_and_png_and_reports_failed_checks() {
         String::from_utf8_lossy(&out.stderr)
     );
 
-    let failed = dir.join("tee_hood.glb");
+    let hood = dir.join("tee_hood.glb");
     let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
         .args(["drape", &template("tee_hood"), "--edge", "4", "--glb"])
+        .arg(&hood)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "the hood is sewn untwisted, so it closes round the neck: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let apose = dir.join("skirt_apose.glb");
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .args(["drape", &template("skirt_4_panels"), "--edge", "4"])
+        .args(["--body", "apose", "--glb"])
+        .arg(&apose)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "a skirt drapes on the A-pose body: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+
+    let mut torn: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(template("skirt_2_panels")).unwrap())
+            .unwrap();
+    let panels = torn["pattern"]["panels"].as_object_mut().unwrap();
+    let (_, panel) = panels.iter_mut().next().unwrap();
+    panel["translation"][0] = serde_json::json!(1000.0);
+    let torn_path = dir.join("torn.json");
+    std::fs::write(&torn_path, torn.to_string()).unwrap();
+    let failed = dir.join("torn.glb");
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .arg("drape")
+        .arg(&torn_path)
+        .args(["--edge", "4", "--glb"])
         .arg(&failed)
         .output()
         .unwrap();
     assert_eq!(
         out.status.code(),
         Some(1),
-        "the hood cannot be sewn past the chin"
+        "a panel placed far from its seams cannot be sewn"
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("fails the checks"));
     assert!(

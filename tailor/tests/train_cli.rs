@@ -10,8 +10,25 @@ fn tailor(args: &[&str]) -> Output {
         .expect("the binary runs")
 }
 
-fn fixture() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../model/tests/fixtures/dataset")
+/// The model crate's two-garment fixture dataset, copied with both garments in every split.
+fn fixture(dir: &Path) -> PathBuf {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model/tests/fixtures/dataset");
+    let data = dir.join("dataset");
+    for item in ["tee/00000", "skirt_2_panels/00000"] {
+        std::fs::create_dir_all(data.join(item)).unwrap();
+        for file in ["points.bin", "masks.bin", "meta.json", "pattern.json"] {
+            std::fs::copy(source.join(item).join(file), data.join(item).join(file)).unwrap();
+        }
+    }
+    std::fs::create_dir_all(data.join("splits")).unwrap();
+    for split in ["train", "valid", "test_seen", "test_unseen"] {
+        std::fs::write(
+            data.join(format!("splits/{split}.txt")),
+            "tee/00000\nskirt_2_panels/00000\n",
+        )
+        .unwrap();
+    }
+    data
 }
 
 fn check(out: &Output) -> String {
@@ -29,7 +46,7 @@ fn a_tiny_run_trains_resumes_and_evaluates() {
     let dir = std::env::temp_dir().join(format!("tailor-train-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let weights = dir.join("tiny.bpk");
-    let data = fixture();
+    let data = fixture(&dir);
     let train = |steps: &str| {
         tailor(&[
             "train",

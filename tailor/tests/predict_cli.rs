@@ -1,0 +1,81 @@
+//! `tailor predict` with the committed weights on a committed sample scan.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn tailor(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(".."))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tailor-predict-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
+    let (json, svg) = (scratch("tee.json"), scratch("tee.svg"));
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "-o",
+        json.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let out = tailor(&["validate", json.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let pattern = std::fs::read_to_string(&json).unwrap();
+    assert!(pattern.contains("\"sleeve_lf\""), "{pattern}");
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+
+    let edited = scratch("tee-sleeveless.json");
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--prompt",
+        "No sleeves, please!",
+        "-o",
+        edited.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("understood: remove"), "{stderr}");
+    let pattern = std::fs::read_to_string(&edited).unwrap();
+    assert!(!pattern.contains("sleeve"), "{pattern}");
+    assert!(pattern.contains("\"top_front\""), "{pattern}");
+
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--prompt",
+        "blorp zint",
+        "-o",
+        scratch("nothing.json").to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("not understood: blorp, zint"), "{stderr}");
+    assert!(stderr.contains("names no garment or panel"), "{stderr}");
+}
+
+#[test]
+fn a_broken_scan_is_refused_with_its_reason() {
+    let broken = scratch("broken.glb");
+    std::fs::write(&broken, b"glTF\x02\x00\x00\x00\xff\xff\x00\x00").unwrap();
+    let out = tailor(&["predict", broken.to_str().unwrap(), "-o", "/dev/null"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains("truncated"), "{stderr}");
+}
