@@ -1,0 +1,316 @@
+//! The editor in a real browser, with WebGPU and on the CPU: samples give their panels, edits
+//! change the pattern and undo restores it, and broken files give their message.
+
+use e2e::ComputeMode;
+use e2e::editor::EditorPage;
+use e2e::page::wait_for_value;
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// The tee's panels and their class slots (pattern/data/panel_classes).
+const TEE_PANELS: [(&str, usize); 6] = [
+    ("front", 0),
+    ("back", 2),
+    ("lfsleeve", 3),
+    ("lbsleeve", 4),
+    ("rfsleeve", 5),
+    ("rbsleeve", 6),
+];
+
+/// The four sleeve slots.
+const SLEEVE_SLOTS: [usize; 4] = [3, 4, 5, 6];
+
+fn sorted(mut v: Vec<(String, Option<usize>)>) -> Vec<(String, Option<usize>)> {
+    v.sort();
+    v
+}
+
+fn tee_panels() -> Vec<(String, Option<usize>)> {
+    sorted(
+        TEE_PANELS
+            .iter()
+            .map(|&(n, s)| (n.to_string(), Some(s)))
+            .collect(),
+    )
+}
+
+async fn a_sample_gives_its_panels(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("tee", TEE_PANELS.len()).await;
+    assert_eq!(sorted(page.panels().await), tee_panels());
+    // Each stitch number is written once on each of its two edges, in one colour.
+    let marks = page
+        .script(
+            r##"const m = {};
+               for (const t of document.querySelectorAll("#pattern-svg text.stitch-number")) {
+                 (m[t.dataset.stitch] ||= []).push(t.getAttribute("fill"));
+               }
+               return Object.values(m);"##,
+        )
+        .await;
+    let marks = marks.as_array().unwrap();
+    assert_eq!(marks.len(), 12, "the tee has 12 stitches: {marks:?}");
+    for colours in marks {
+        let colours = colours.as_array().unwrap();
+        assert_eq!(colours.len(), 2, "{marks:?}");
+        assert_eq!(colours[0], colours[1]);
+    }
+    let points = page
+        .script(r##"return document.getElementById("scan-canvas").dataset.points;"##)
+        .await;
+    assert_eq!(points.as_str(), Some("4096"));
+    let lengths = page
+        .script(
+            r##"return [...document.querySelectorAll("#pattern-svg path.edge title")]
+                   .map(t => t.textContent);"##,
+        )
+        .await;
+    let first = lengths[0].as_str().unwrap();
+    assert!(
+        first.contains(" edge 1: ") && first.contains(" cm"),
+        "{first}"
+    );
+    page.script(
+        r##"const s = document.getElementById("units"); s.value = "in";
+           s.dispatchEvent(new Event("change")); return true;"##,
+    )
+    .await;
+    let first = page
+        .script(r##"return document.querySelector("#pattern-svg path.edge title").textContent;"##)
+        .await;
+    let first = first.as_str().unwrap();
+    assert!(first.contains(" in") && !first.contains(" cm"), "{first}");
+
+    let cut_lines = r##"return document.querySelectorAll("#pattern-svg .cut-line").length;"##;
+    assert_eq!(page.script(cut_lines).await.as_u64(), Some(6));
+    page.click("#seam-allowance").await;
+    assert_eq!(page.script(cut_lines).await.as_u64(), Some(0));
+
+    page.click("#pattern-svg g[data-panel='front'] .sewing-line")
+        .await;
+    let info = page
+        .script(r##"const p = document.getElementById("panel-info"); return p ? [p.dataset.panel, p.textContent] : null;"##)
+        .await;
+    assert_eq!(info[0].as_str(), Some("front"), "{info:?}");
+    assert!(
+        info[1].as_str().unwrap().contains("Front bodice"),
+        "{info:?}"
+    );
+    page.close().await;
+}
+
+async fn toggling_the_sleeves_off_removes_them_and_undo_restores(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("tee", TEE_PANELS.len()).await;
+    for (done, slot) in SLEEVE_SLOTS.iter().enumerate() {
+        page.click(&format!("#slot-toggle-{slot}")).await;
+        page.wait_for_panel_count(TEE_PANELS.len() - done - 1).await;
+    }
+    let left: Vec<String> = sorted(page.panels().await)
+        .into_iter()
+        .map(|p| p.0)
+        .collect();
+    assert_eq!(left, ["back", "front"]);
+    let stitches = page
+        .script(r##"return document.querySelectorAll("#pattern-svg text.stitch-number").length;"##)
+        .await;
+    assert_eq!(
+        stitches.as_u64(),
+        Some(8),
+        "the four seams of front and back stay, each numbered twice"
+    );
+
+    page.click("#undo").await;
+    page.wait_for_panel_count(3).await;
+    page.press_undo_keys(false).await;
+    page.wait_for_panel_count(4).await;
+    page.press_undo_keys(false).await;
+    page.click("#undo").await;
+    page.wait_for_panel_count(6).await;
+    assert_eq!(sorted(page.panels().await), tee_panels());
+    page.press_undo_keys(true).await;
+    page.wait_for_panel_count(5).await;
+    page.click("#redo").await;
+    page.wait_for_panel_count(4).await;
+    page.close().await;
+}
+
+async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("tee", TEE_PANELS.len()).await;
+    page.type_prompt("no sleeves with zorblax").await;
+    let preview = page
+        .script(
+            r##"const p = document.getElementById("prompt-preview");
+               const u = document.getElementById("prompt-unknown");
+               return p && u ? [p.textContent, u.dataset.words] : null;"##,
+        )
+        .await;
+    let text = preview[0].as_str().unwrap();
+    assert!(text.contains("remove"), "{text}");
+    assert!(text.contains("sleeve"), "{text}");
+    assert_eq!(preview[1].as_str(), Some("zorblax"), "{preview:?}");
+    assert_eq!(page.panels().await.len(), 6, "nothing changes before Apply");
+    page.click("#prompt-apply").await;
+    page.wait_for_panel_count(2).await;
+    page.click("#undo").await;
+    page.wait_for_panel_count(6).await;
+    page.close().await;
+}
+
+/// A folder of broken scans: each file's name, bytes and a phrase its message must contain.
+fn broken_scans(dir: &std::path::Path) -> Vec<(PathBuf, &'static str)> {
+    let tee =
+        std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../public/samples/tee.glb"))
+            .unwrap();
+    let draco = r##"{"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],
+        "extensionsRequired":["KHR_draco_mesh_compression"],"meshes":[{"primitives":[{"attributes":{},
+        "extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}}}]}],
+        "buffers":[{"byteLength":4,"uri":"data:application/octet-stream;base64,AAAAAA=="}],
+        "bufferViews":[{"buffer":0,"byteLength":4}]}"##;
+    // Three float32 vertices, (0,0,0), (30,0,0), (0,40,0): one triangle.
+    let triangle = r##"{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",
+          "min":[0,0,0],"max":[30,40,0]}],
+        "bufferViews":[{"buffer":0,"byteLength":36}],
+        "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAADwQQAAAAAAAAAAAAAAAAAAIEIAAAAA"}]}"##;
+    let files: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "notes.glb",
+            b"these are not the droids".to_vec(),
+            "not a glTF file",
+        ),
+        ("truncated.glb", tee[..tee.len() / 3].to_vec(), "truncated"),
+        ("draco.gltf", draco.as_bytes().to_vec(), "Draco"),
+        ("triangle.gltf", triangle.as_bytes().to_vec(), "1 triangle"),
+    ];
+    files
+        .into_iter()
+        .map(|(name, bytes, phrase)| {
+            let path = dir.join(name);
+            std::fs::write(&path, bytes).unwrap();
+            (path, phrase)
+        })
+        .collect()
+}
+
+async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    let dir = tempfile::tempdir().unwrap();
+    for (path, phrase) in broken_scans(dir.path()) {
+        page.upload(&path).await;
+        page.wait_for_scan_state("failed").await;
+        let (kind, text) = page.wait_for_message().await;
+        println!("{}: {text}", path.display());
+        assert_eq!(kind, "error", "{text}");
+        assert!(text.contains(phrase), "{}: {text}", path.display());
+        let name = path.file_name().unwrap().to_str().unwrap();
+        assert!(text.contains(name), "{text}");
+        page.open_sample("skirt_2_panels", 2).await;
+        let gone = page
+            .script(r##"return document.getElementById("message") === null;"##)
+            .await;
+        assert_eq!(gone.as_bool(), Some(true), "a new scan clears the message");
+    }
+    page.close().await;
+}
+
+#[tokio::test]
+async fn webgpu_a_sample_gives_its_panels() {
+    a_sample_gives_its_panels(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_a_sample_gives_its_panels() {
+    a_sample_gives_its_panels(ComputeMode::Cpu).await;
+}
+
+#[tokio::test]
+async fn webgpu_toggling_the_sleeves_off_removes_them_and_undo_restores() {
+    toggling_the_sleeves_off_removes_them_and_undo_restores(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_toggling_the_sleeves_off_removes_them_and_undo_restores() {
+    toggling_the_sleeves_off_removes_them_and_undo_restores(ComputeMode::Cpu).await;
+}
+
+#[tokio::test]
+async fn webgpu_a_prompt_preview_names_unknown_words() {
+    a_prompt_preview_names_unknown_words_before_it_applies(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_a_prompt_preview_names_unknown_words() {
+    a_prompt_preview_names_unknown_words_before_it_applies(ComputeMode::Cpu).await;
+}
+
+#[tokio::test]
+async fn webgpu_each_broken_scan_gives_its_message() {
+    each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_each_broken_scan_gives_its_message() {
+    each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::Cpu).await;
+}
+
+async fn a_sketch_prompts_its_slot_and_undo_takes_it_back(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("tee", TEE_PANELS.len()).await;
+    page.click("#pattern-svg g[data-panel='back'] .sewing-line")
+        .await;
+    let chosen = page
+        .script(r##"return document.getElementById("sketch-slot").value;"##)
+        .await;
+    assert_eq!(
+        chosen.as_str(),
+        Some("2"),
+        "selecting a panel picks its slot"
+    );
+    let drawn = page
+        .script(
+            r##"const c = document.getElementById("sketch-canvas");
+               const r = c.getBoundingClientRect();
+               const at = (x, y) => ({ clientX: r.left + x * r.width, clientY: r.top + y * r.height,
+                                       pointerId: 1, bubbles: true });
+               const corners = [[0.2, 0.1], [0.8, 0.1], [0.9, 0.9], [0.1, 0.9], [0.2, 0.1]];
+               c.dispatchEvent(new PointerEvent("pointerdown", at(...corners[0])));
+               for (const p of corners.slice(1)) c.dispatchEvent(new PointerEvent("pointermove", at(...p)));
+               c.dispatchEvent(new PointerEvent("pointerup", at(...corners[4])));
+               return true;"##,
+        )
+        .await;
+    assert_eq!(drawn.as_bool(), Some(true));
+    let points = r##"const n = document.getElementById("sketch-canvas").dataset.points;
+                     return n === "5" ? n : null;"##;
+    wait_for_value(page.client(), points, Duration::from_secs(10)).await;
+    page.click("#sketch-apply").await;
+    let sketch_is = |state: &str| {
+        format!(
+            r##"const s = document.querySelector(".slot-toggle[data-slot='2']").dataset.sketch;
+                return s === "{state}" ? s : null;"##
+        )
+    };
+    let (is_sketched, not_sketched) = (sketch_is("true"), sketch_is("false"));
+    wait_for_value(page.client(), &is_sketched, Duration::from_secs(10)).await;
+    assert_eq!(page.panels().await.len(), 6, "a sketched slot stays on");
+    page.click("#undo").await;
+    wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
+    page.click("#redo").await;
+    wait_for_value(page.client(), &is_sketched, Duration::from_secs(10)).await;
+    page.click("#sketch-clear").await;
+    wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
+    page.close().await;
+}
+
+#[tokio::test]
+async fn webgpu_a_sketch_prompts_its_slot() {
+    a_sketch_prompts_its_slot_and_undo_takes_it_back(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_a_sketch_prompts_its_slot() {
+    a_sketch_prompts_its_slot_and_undo_takes_it_back(ComputeMode::Cpu).await;
+}
