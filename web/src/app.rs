@@ -8,6 +8,7 @@ use leptos::prelude::*;
 #[component]
 pub fn App() -> impl IntoView {
     let startup = RwSignal::new(Startup::Pending);
+    provide_context(startup);
     leptos::task::spawn_local(async move { startup.set(start_compute().await) });
     view! {
         <header class="app-header">

@@ -1,9 +1,11 @@
 //! The editor: open a scan, see it in 3D with its predicted pattern, and personalize the design.
 
+use std::rc::Rc;
 use std::sync::Arc;
 
 use design::{Design, Edit, Instruction};
 use leptos::prelude::*;
+use model::Device;
 use pattern::classes::PANEL_CLASS_COUNT;
 
 use crate::browser::yield_to_browser;
@@ -11,7 +13,7 @@ use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
 use crate::pattern_view::PatternView;
 use crate::placement::placed_outlines;
-use crate::prediction::{Prediction, predict};
+use crate::prediction::{EncodedScan, Network, Prediction, network};
 use crate::progress::{Progress, ScanStatus, Step};
 use crate::prompt_box::PromptBox;
 use crate::scan_open::{OpenedScan, open_scan};
@@ -19,6 +21,7 @@ use crate::scan_opener::{ScanOpener, ScanSource};
 use crate::scan_view::ScanView;
 use crate::sketch_pad::SketchPad;
 use crate::slot_toggles::SlotToggles;
+use crate::startup::Startup;
 
 /// The design being edited, with each panel's slot.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,16 +59,43 @@ impl Editing {
     }
 }
 
-/// Opens `source` and predicts its pattern.
+/// The device chosen at start-up, once it is ready (waiting for it while it is tested).
+async fn start_up_device(startup: Option<RwSignal<Startup>>) -> Result<Device, String> {
+    let Some(startup) = startup else {
+        return Ok(Device::flex());
+    };
+    loop {
+        match startup.get_untracked() {
+            Startup::Ready { device, .. } => return Ok(device.device),
+            Startup::Failed { .. } => return Ok(Device::flex()),
+            Startup::Pending => yield_to_browser().await,
+        }
+    }
+}
+
+/// Opens `source`, loads the network and predicts the scan's pattern.
 async fn load(
     source: &ScanSource,
     progress: RwSignal<Progress>,
-) -> Result<(OpenedScan, Result<Prediction, String>), String> {
+    startup: Option<RwSignal<Startup>>,
+) -> Result<
+    (
+        OpenedScan,
+        Result<(Rc<Network>, EncodedScan, Prediction), String>,
+    ),
+    String,
+> {
     let scan = open_scan(source, progress).await?;
     progress.set(Progress::Working(Step::Predicting));
     yield_to_browser().await;
-    let prediction = predict(&scan).await;
-    Ok((scan, prediction))
+    let predicted = async {
+        let device = start_up_device(startup).await?;
+        let network = network(&device).await?;
+        let (encoded, prediction) = network.predict(&scan).await?;
+        Ok((network, encoded, prediction))
+    }
+    .await;
+    Ok((scan, predicted))
 }
 
 /// The editor below the app's header.
@@ -78,18 +108,22 @@ pub fn Editor() -> impl IntoView {
     let selected = RwSignal::new(None::<String>);
     let sketch_slot = RwSignal::new(0usize);
     let opening = StoredValue::new(0u64);
+    let startup = use_context::<RwSignal<Startup>>();
+    let encoded = StoredValue::new_local(None::<(Rc<Network>, EncodedScan)>);
+    let decoding = StoredValue::new(0u64);
 
     let on_open = Callback::new(move |source: ScanSource| {
         let ticket = opening.get_value() + 1;
         opening.set_value(ticket);
         message.set(None);
         leptos::task::spawn_local(async move {
-            let result = load(&source, progress).await;
+            let result = load(&source, progress, startup).await;
             if opening.get_value() != ticket {
                 return;
             }
             match result {
-                Ok((opened, Ok(prediction))) => {
+                Ok((opened, Ok((network, scan_code, prediction)))) => {
+                    encoded.set_value(Some((network, scan_code)));
                     let summary = format!(
                         "{}: {} panels predicted from {} points.",
                         opened.name,
@@ -102,6 +136,7 @@ pub fn Editor() -> impl IntoView {
                     progress.set(Progress::Ready(summary));
                 }
                 Ok((opened, Err(why))) => {
+                    encoded.set_value(None);
                     progress.set(Progress::Ready(format!(
                         "{}: {} points.",
                         opened.name,
@@ -122,6 +157,47 @@ pub fn Editor() -> impl IntoView {
     let instruction =
         Memo::new(move |_| editing.with(|e| e.as_ref().map(|e| e.design.instruction())));
     let shown = Memo::new(move |_| editing.with(|e| e.as_ref().map(Editing::shown)));
+    Effect::new(move |previous: Option<Option<Instruction>>| {
+        let current = instruction.get();
+        if let (Some(Some(before)), Some(now)) = (&previous, &current)
+            && before != now
+        {
+            let ticket = decoding.get_value() + 1;
+            decoding.set_value(ticket);
+            let now = now.clone();
+            leptos::task::spawn_local(async move {
+                let Some((network, scan_code)) = encoded.with_value(Clone::clone) else {
+                    return;
+                };
+                progress.set(Progress::Working(Step::Predicting));
+                yield_to_browser().await;
+                let result = network.repredict(&scan_code, &now).await;
+                if decoding.get_value() != ticket {
+                    return;
+                }
+                match result {
+                    Ok(prediction) => {
+                        let summary = format!(
+                            "{} panels predicted under the edited instruction.",
+                            prediction.pattern.panels.len()
+                        );
+                        editing.update(|e| {
+                            if let Some(e) = e {
+                                e.design.pattern = prediction.pattern;
+                                e.panel_slots = prediction.panel_slots;
+                            }
+                        });
+                        progress.set(Progress::Ready(summary));
+                    }
+                    Err(why) => {
+                        progress.set(Progress::Failed);
+                        message.set(Some(Message::error(why)));
+                    }
+                }
+            });
+        }
+        current
+    });
     let on_edit = Callback::new(move |edit: Edit| {
         editing.update(|e| {
             if let Some(e) = e {

@@ -1,12 +1,18 @@
-//! Where the network's prediction plugs into the editor. Until the trained weights are wired in,
-//! a bundled sample's ground-truth pattern (`./samples/<type>.json`) stands in for the prediction,
-//! and an instruction's effect is shown by hiding the panels of the slots it switches off.
+//! The network in the editor: the committed weights loaded once on the start-up device, a scan
+//! encoded once, and its pattern decoded again under each new instruction.
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use design::Instruction;
+use model::Device;
+use model::dataset::resample_points;
+use model::predictor::Prompt;
 use pattern::Pattern;
-use pattern::classes::class_slot;
 use pattern::export::layout::is_drawable;
+use predict::{PatternPredictor, instruction_prompt};
 
-use crate::browser::fetch_text;
+use crate::browser::{fetch_bytes, fetch_text, yield_to_browser};
 use crate::scan_open::OpenedScan;
 
 /// A pattern with the class slot of each panel, as the network predicts it.
@@ -54,42 +60,94 @@ impl Prediction {
     }
 }
 
-/// The pattern of an opened scan.
-pub async fn predict(scan: &OpenedScan) -> Result<Prediction, String> {
-    match scan.sample {
-        Some(garment) => ground_truth(garment).await,
-        None => Err(format!(
-            "{} opened, but this build has no trained weights yet: only the samples show a pattern.",
-            scan.name
-        )),
+/// The trained network on the device chosen at start-up, loaded once per page.
+pub struct Network {
+    predictor: PatternPredictor,
+}
+
+thread_local! {
+    static NETWORK: RefCell<Option<Rc<Network>>> = const { RefCell::new(None) };
+}
+
+/// Where the committed weights are served.
+const WEIGHTS_URL: &str = "./weights/personaltailor.bpk";
+/// Where their network configuration is served.
+const CONFIG_URL: &str = "./weights/personaltailor.config.json";
+
+/// The network, fetching and loading its weights on `device` the first time.
+pub async fn network(device: &Device) -> Result<Rc<Network>, String> {
+    if let Some(network) = NETWORK.with(|n| n.borrow().clone()) {
+        return Ok(network);
+    }
+    let config = fetch_text(CONFIG_URL).await?;
+    let weights = fetch_bytes(WEIGHTS_URL).await?;
+    let predictor = PatternPredictor::from_bytes(&config, &weights, device.clone())
+        .map_err(|e| format!("the network could not be loaded: {e}"))?;
+    let network = Rc::new(Network { predictor });
+    NETWORK.with(|n| *n.borrow_mut() = Some(Rc::clone(&network)));
+    Ok(network)
+}
+
+/// A scan after the network's encoders, kept so that every edit re-runs only the decoder.
+#[derive(Clone)]
+pub struct EncodedScan(Rc<model::predictor::EncodedScan>);
+
+impl Network {
+    /// Encodes `scan` (as many of its points as the network reads, evenly chosen) and predicts
+    /// its pattern with every slot asked for: the network decides which panels it has.
+    pub async fn predict(&self, scan: &OpenedScan) -> Result<(EncodedScan, Prediction), String> {
+        let all: Vec<f32> = scan.points.iter().flatten().copied().collect();
+        let points = resample_points(&all, self.predictor.config().points);
+        let encoded = self.predictor.encode(&points).map_err(|e| e.to_string())?;
+        yield_to_browser().await;
+        let predicted = self
+            .predictor
+            .predict(&encoded, &Prompt::all_text())
+            .await
+            .map_err(|e| e.to_string())?;
+        Ok((EncodedScan(Rc::new(encoded)), from_predicted(predicted)))
+    }
+
+    /// The pattern of an encoded scan under `instruction` (decoder only).
+    pub async fn repredict(
+        &self,
+        scan: &EncodedScan,
+        instruction: &Instruction,
+    ) -> Result<Prediction, String> {
+        let predicted = self
+            .predictor
+            .predict(&scan.0, &instruction_prompt(instruction))
+            .await
+            .map_err(|e| e.to_string())?;
+        Ok(from_predicted(predicted))
     }
 }
 
-/// The bundled ground-truth pattern of a sample garment, each panel in its template's slot.
-pub async fn ground_truth(garment: &str) -> Result<Prediction, String> {
-    let text = fetch_text(&format!("./samples/{garment}.json")).await?;
-    let pattern = Pattern::from_json(&text)
-        .map_err(|e| format!("the {garment} sample's pattern is unreadable: {e}"))?;
-    Ok(with_template_slots(pattern, garment))
-}
-
-fn with_template_slots(pattern: Pattern, garment: &str) -> Prediction {
-    let panel_slots = pattern
-        .panels
-        .keys()
-        .filter_map(|name| class_slot(garment, name).map(|slot| (name.clone(), slot)))
-        .collect();
+fn from_predicted(predicted: predict::PredictedPattern) -> Prediction {
     Prediction {
-        pattern,
-        panel_slots,
+        pattern: predicted.pattern,
+        panel_slots: predicted.panel_slots,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use pattern::classes::class_slot;
     use pattern::templates::template;
     use wasm_bindgen_test::*;
+
+    fn with_template_slots(pattern: Pattern, garment: &str) -> Prediction {
+        let panel_slots = pattern
+            .panels
+            .keys()
+            .filter_map(|name| class_slot(garment, name).map(|slot| (name.clone(), slot)))
+            .collect();
+        Prediction {
+            pattern,
+            panel_slots,
+        }
+    }
 
     #[wasm_bindgen_test]
     fn switching_the_sleeve_slots_off_hides_the_sleeves_and_their_stitches() {
