@@ -7,7 +7,8 @@
 //! with none is drawn from its best try and reported. A garment with a waistband is draped on
 //! (and drawn with) the body fitted to its band, `drape::body::body_for`.
 //!
-//! Run from the workspace root: `cargo run -p drape --release --example contact_sheet`.
+//! Run from the workspace root: `cargo run -p drape --release --example contact_sheet`; with
+//! `-- --sheet-only` it writes the contact sheet and leaves `public/samples/` as it is.
 
 use std::fs;
 
@@ -58,7 +59,10 @@ fn main() -> std::io::Result<()> {
     let (cols, tile) = (4u32, 240u32);
     let rows = (GARMENT_TYPES.len() as u32).div_ceil(cols);
     let mut sheet = RgbImage::from_pixel(cols * tile * 2, rows * tile, image::Rgb([255, 255, 255]));
-    fs::create_dir_all("public/samples")?;
+    let samples = !std::env::args().any(|a| a == "--sheet-only");
+    if samples {
+        fs::create_dir_all("public/samples")?;
+    }
     fs::create_dir_all("drape/docs")?;
     let results: Vec<_> = GARMENT_TYPES
         .par_iter()
@@ -81,8 +85,10 @@ fn main() -> std::io::Result<()> {
         let views = render_views(&body.mesh, &d.cloth, &[0.0, 180.0], tile);
         let (x, y) = ((k as u32 % cols) * tile * 2, (k as u32 / cols) * tile);
         sheet.copy_from(&views, x, y).expect("tile fits");
-        fs::write(format!("public/samples/{name}.glb"), write_glb(&d.cloth))?;
-        fs::write(format!("public/samples/{name}.json"), pattern.to_json())?;
+        if samples {
+            fs::write(format!("public/samples/{name}.glb"), write_glb(&d.cloth))?;
+            fs::write(format!("public/samples/{name}.json"), pattern.to_json())?;
+        }
     }
     sheet
         .save("drape/docs/contact_sheet.png")

@@ -61,6 +61,16 @@ pub const HIP_PIVOT_X: f32 = 9.0;
 /// The distance (cm) below the hip pivots over which the spread fades in.
 const SPREAD_BLEND: f32 = 12.0;
 
+/// How far (cm) the crotch and legs are raised: GarmentCode's body has longer legs than the
+/// templates' body, whose trousers put the crotch point at y = -35 (jumpsuits -41.5); at its
+/// own height (-38.6 on the midline, -40.4 just in front) the crotch seams of 45-60% of the
+/// trousers and jumpsuits were stretched by 30-130% under it.
+pub const CROTCH_RAISE: f32 = 3.5;
+
+/// The heights (cm) between which the raise fades in: nothing above the first moves, everything
+/// below the second moves by the full [`CROTCH_RAISE`].
+pub const CROTCH_RAISE_SPAN: (f32, f32) = (-22.0, -40.0);
+
 /// Which shipped body to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum BodyPose {
@@ -123,7 +133,8 @@ impl Body {
 
 /// The shipped body's surface in the templates' frame, without a distance grid: metres to cm,
 /// height scaled by [`BODY_HEIGHT_SCALE`] with the feet at [`BODY_FEET_Y`], sections reshaped
-/// by [`GIRTH_PROFILE`] (arms by [`ARM_GIRTH_SCALE`]), legs spread by [`LEG_SPREAD_DEGREES`].
+/// by [`GIRTH_PROFILE`] (arms by [`ARM_GIRTH_SCALE`]), legs spread by [`LEG_SPREAD_DEGREES`],
+/// crotch and legs raised by [`CROTCH_RAISE`].
 pub fn aligned_mesh(pose: BodyPose) -> TriMesh {
     aligned_mesh_with(pose, &girth_scale)
 }
@@ -143,6 +154,7 @@ pub fn aligned_mesh_with(pose: BodyPose, scale: &dyn Fn(f32) -> f32) -> TriMesh 
         );
     }
     spread_legs(&mut mesh);
+    raise_crotch(&mut mesh);
     mesh
 }
 
@@ -311,6 +323,15 @@ fn fit_girth(p: Vec3, scale: &dyn Fn(f32) -> f32) -> Vec3 {
     torso + (arm - torso) * t
 }
 
+/// Move the crotch and legs up by [`CROTCH_RAISE`], fading in over [`CROTCH_RAISE_SPAN`].
+fn raise_crotch(mesh: &mut TriMesh) {
+    let (top, full) = CROTCH_RAISE_SPAN;
+    for p in &mut mesh.positions {
+        let t = ((top - p.y) / (top - full)).clamp(0.0, 1.0);
+        p.y += CROTCH_RAISE * t * t * (3.0 - 2.0 * t);
+    }
+}
+
 /// Turn each leg outwards about its hip pivot by [`LEG_SPREAD_DEGREES`], blending in below it.
 fn spread_legs(mesh: &mut TriMesh) {
     for p in &mut mesh.positions {
@@ -338,7 +359,10 @@ mod tests {
         let m = aligned_mesh(BodyPose::TPose);
         assert_eq!(m.positions.len(), 23_752);
         let (lo, hi) = m.bounds();
-        assert!(lo.y > -112.0 && lo.y < -109.0, "feet near -112: {lo:?}");
+        assert!(
+            lo.y > -112.0 + CROTCH_RAISE && lo.y < -109.0 + CROTCH_RAISE,
+            "feet near -112, raised with the legs: {lo:?}"
+        );
         assert!((hi.y - 51.4).abs() < 0.5, "head top at 51.4: {hi:?}");
         assert!(
             (lo.x + 85.5).abs() < 1.0 && (hi.x - 85.5).abs() < 1.0,
@@ -405,6 +429,26 @@ mod tests {
         };
         assert!(gap(-50.0) > 3.0, "gap at the thighs {}", gap(-50.0));
         assert!(gap(-70.0) > 8.0, "gap at the knees {}", gap(-70.0));
+    }
+
+    #[test]
+    fn crotch_sits_above_the_templates_crotch_points() {
+        let body = Body::load(BodyPose::TPose);
+        let lowest_inside = |z: f32| {
+            (0..400)
+                .map(|k| -50.0 + 0.05 * k as f32)
+                .find(|&y| body.sdf.distance(Vec3::new(0.0, y, z)) < 0.0)
+                .unwrap()
+        };
+        let crotch = [-3.0, 0.0, 3.0].map(lowest_inside);
+        assert!(
+            crotch.iter().all(|&y| (-37.5..-33.5).contains(&y)),
+            "crotch heights {crotch:?}"
+        );
+        assert!(
+            body.sdf.distance(Vec3::new(0.0, -20.0, 1.5)) < -5.0,
+            "the hips above stay where they were"
+        );
     }
 
     #[test]

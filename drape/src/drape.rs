@@ -69,3 +69,34 @@ pub fn drape(pattern: &Pattern, body: &Body, params: &DrapeParams) -> Result<Dra
         quality,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::body::{BodyPose, body_for};
+
+    #[test]
+    fn a_skirt_drapes_on_the_apose_body() {
+        let skirt = pattern::templates::template("skirt_4_panels").unwrap();
+        let body = body_for(&skirt, BodyPose::APose);
+        let (lo, hi) = body.mesh.bounds();
+        assert!(
+            hi.x - lo.x < 130.0,
+            "the A-pose arms hang: span {}",
+            hi.x - lo.x
+        );
+        let params = DrapeParams {
+            edge: 4.0,
+            ..DrapeParams::default()
+        };
+        let draped = drape(&skirt, body, &params).unwrap();
+        assert!(draped.accepted(), "{:?}", draped.rejections);
+        let (lo, hi) = draped.cloth.mesh.bounds();
+        assert!(
+            lo.y < -45.0 && hi.y > -20.0 && hi.y < 0.0,
+            "the skirt hangs from the waist: hem at {}, waist at {}",
+            lo.y,
+            hi.y
+        );
+    }
+}
