@@ -20,6 +20,9 @@ pub struct Args {
     /// Garments per type.
     #[arg(long)]
     per_type: usize,
+    /// Garments per unseen type (test only); `--per-type` by default.
+    #[arg(long)]
+    per_unseen: Option<usize>,
     /// The run's seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -38,6 +41,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<ExitCode> {
     let mut cfg = DatagenConfig::new(&args.out, args.per_type, args.seed);
     cfg.points = args.points;
+    cfg.per_unseen = args.per_unseen;
     if !args.types.is_empty() {
         if let Some(bad) = args
             .types
