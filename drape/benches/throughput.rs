@@ -30,12 +30,17 @@ fn main() -> std::io::Result<()> {
         "accepted garments per minute: {:.1}",
         stats["accepted_per_minute"].as_f64().unwrap_or(0.0)
     );
+    println!(
+        "share of points the scans keep: {:.3}",
+        stats["scan_kept_share"].as_f64().unwrap_or(0.0)
+    );
     for (t, s) in stats["per_type"].as_object().into_iter().flatten() {
         println!(
-            "{t:24} accepted {}/{} rejection rate {:.2} reasons {}",
+            "{t:24} accepted {}/{} rejection rate {:.2} scan keeps {:.2} reasons {}",
             s["accepted"],
             s["items"],
             s["rejection_rate"].as_f64().unwrap_or(0.0),
+            s["scan_kept_share"].as_f64().unwrap_or(0.0),
             s["reasons"]
         );
     }
