@@ -41,6 +41,24 @@ pub struct Prompt {
 }
 
 impl Prompt {
+    /// Whether every slot is asked for, leaving the network to decide which panels the scan
+    /// has; otherwise the prompt is an instruction and its asked-for slots are the pattern's.
+    pub fn asks_every_slot(&self) -> bool {
+        self.slots
+            .iter()
+            .all(|s| !matches!(s, SlotPrompt::Inactive))
+    }
+
+    /// Whether slot `slot` is in the predicted pattern: under an instruction when it is asked
+    /// for, otherwise when its confidence is above [`DECISION_THRESHOLD`].
+    pub fn keeps(&self, slot: usize, confidence: f32) -> bool {
+        match self.slots.get(slot) {
+            None | Some(SlotPrompt::Inactive) => false,
+            Some(_) if self.asks_every_slot() => confidence > DECISION_THRESHOLD,
+            Some(_) => true,
+        }
+    }
+
     /// Text prompts for the slots where `active` is true, nothing elsewhere.
     pub fn text(active: &[bool; SLOT_COUNT]) -> Self {
         let slots = active
@@ -235,7 +253,9 @@ impl Predictor {
     ) -> Result<Prediction, PredictionError> {
         let prompts = self.prompt_batch(prompt)?;
         let features = self.model.prompt_features(&prompts);
-        let slots = self.model.decode(&scan.scene, features, prompts.active);
+        let slots = self
+            .model
+            .decode(&scan.scene, features, prompts.active.clone());
         let confidence = sigmoid(slots.confidence_logits);
         let confidences = read(confidence.clone().flatten(0, 1)).await?;
         let rotations = read(slots.placement.rotation.clone().flatten(0, 2)).await?;
@@ -260,7 +280,11 @@ impl Predictor {
         };
         if let Some(outline) = slots.outline {
             let edge_probability = sigmoid(outline.edge_logits);
-            let present = confidence.greater_elem(DECISION_THRESHOLD).float();
+            let present = if prompt.asks_every_slot() {
+                confidence.greater_elem(DECISION_THRESHOLD).float()
+            } else {
+                prompts.active.clone()
+            };
             let edge_mask = edge_probability
                 .clone()
                 .greater_elem(DECISION_THRESHOLD)

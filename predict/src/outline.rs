@@ -19,7 +19,7 @@ const STRAIGHT_BELOW: f64 = 0.02;
 
 /// The panel outlined by a predicted `channels × side × side` mask (`side` divides the
 /// canonical frame, so each pixel spans `CM_PER_PIXEL · MASK_SIZE / side` cm), or `None` when
-/// it outlines nothing.
+/// it outlines nothing, or its fitted outline leaves the frame or crosses itself.
 pub fn mask_panel(values: &[f32], side: usize) -> Option<Panel> {
     let frame = MaskFrame {
         height: side,
@@ -27,7 +27,10 @@ pub fn mask_panel(values: &[f32], side: usize) -> Option<Panel> {
         cm_per_pixel: CM_PER_PIXEL * MASK_SIZE as f64 / side as f64,
     };
     let mask = Mask::from_channels(frame, values)?;
-    vectorize(&mask).ok()
+    let panel = vectorize(&mask).ok()?;
+    let extent = frame.cm_per_pixel * side as f64;
+    let bbox = panel.bounding_box();
+    (bbox.width() <= extent && bbox.height() <= extent && !panel.self_intersects()).then_some(panel)
 }
 
 /// The panel of a learned edge loop: `edges` holds `E × 4` values (`dx, dy` in cm, then the

@@ -7,7 +7,7 @@ use kurbo::Point;
 use model::Device;
 use model::network::PersonalTailorConfig;
 use model::predictor::{
-    DECISION_THRESHOLD, EncodedScan, Prediction, PredictionError, Predictor, Prompt, SlotPrompt,
+    DECISION_THRESHOLD, EncodedScan, Prediction, PredictionError, Predictor, Prompt,
 };
 use pattern::classes::CLASS_SLOTS;
 use pattern::{Panel, Pattern, Stitch, StitchSide};
@@ -71,7 +71,7 @@ impl PatternPredictor {
             .map_err(|e| PredictError(format!("the weights do not fit the network: {e}")))?;
         Ok(Self {
             inner,
-            source: OutlineSource::Mask,
+            source: OutlineSource::Learned,
         })
     }
 
@@ -113,9 +113,8 @@ impl PatternPredictor {
     }
 }
 
-/// The pattern of `prediction`: a panel for every prompted slot whose confidence passes the
-/// decision threshold and whose outline (from `source`, falling back to the other source)
-/// exists, placed by its rotation and translation, with the predicted stitches between edges
+/// The pattern of `prediction`: a panel for every slot the prompt keeps (see [`Prompt::keeps`])
+/// whose outline (from `source`, falling back to the other source) exists, placed by its rotation and translation, with the predicted stitches between edges
 /// that both exist.
 pub fn prediction_to_pattern(
     prediction: Prediction,
@@ -142,15 +141,14 @@ pub fn prediction_to_pattern(
     let mut outline_sources = Vec::new();
     let mut edge_maps: Vec<Option<Vec<Option<usize>>>> = vec![None; slots];
     for (slot, edge_map_of_slot) in edge_maps.iter_mut().enumerate() {
-        let asked = !matches!(prompt.slots.get(slot), Some(SlotPrompt::Inactive) | None);
-        if !asked || prediction.confidences[slot] < DECISION_THRESHOLD {
+        if !prompt.keeps(slot, prediction.confidences[slot]) {
             continue;
         }
         let learned = prediction.outlines.as_ref().and_then(|o| {
             let e = o.max_edges;
             let exists: Vec<bool> = o.edge_probabilities[slot * e..(slot + 1) * e]
                 .iter()
-                .map(|p| *p >= DECISION_THRESHOLD)
+                .map(|p| *p > DECISION_THRESHOLD)
                 .collect();
             learned_panel(&o.edges[slot * e * 4..(slot + 1) * e * 4], &exists)
                 .map(|panel| (panel, exists))

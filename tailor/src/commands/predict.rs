@@ -35,9 +35,9 @@ pub struct Args {
     /// The trained weights (their configuration is read from `<weights>.config.json`).
     #[arg(long, default_value = "public/weights/personaltailor.bpk")]
     weights: PathBuf,
-    /// Take panel outlines from the learned outline head instead of the masks.
+    /// Take panel outlines from the vectorized masks instead of the learned outline head.
     #[arg(long)]
-    learned_outlines: bool,
+    mask_outlines: bool,
     /// The seed of the point sampling.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -50,10 +50,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
     for note in &mesh.notes {
         eprintln!("note: {note}");
     }
-    let source = if args.learned_outlines {
-        OutlineSource::Learned
-    } else {
+    let source = if args.mask_outlines {
         OutlineSource::Mask
+    } else {
+        OutlineSource::Learned
     };
     let predictor = load_predictor(&args.weights)?.with_outline_source(source);
     let points: Vec<f32> = sample_points(&mesh, predictor.config().points, args.seed)
