@@ -53,19 +53,21 @@ fn assert_valid(predicted: &PredictedPattern, what: &str) {
 #[test]
 fn seen_samples_give_valid_patterns_with_their_panel_count() {
     let predictor = predictor();
-    for sample in ["tee", "skirt_4_panels", "wb_pants_straight", "jacket"] {
+    let mut wrong = Vec::new();
+    for sample in pattern::templates::SEEN_TYPES {
         let scan = predictor
             .encode(&points_of(sample, predictor.config().points))
             .unwrap();
         let predicted = block_on(predictor.predict(&scan, &Prompt::all_text())).unwrap();
         assert_valid(&predicted, sample);
-        assert_eq!(
-            predicted.pattern.panels.len(),
-            truth(sample).panels.len(),
-            "{sample}: {:?}",
-            predicted.panel_slots
-        );
+        if predicted.pattern.panels.len() != truth(sample).panels.len() {
+            wrong.push((sample, predicted.panel_slots));
+        }
     }
+    // The tee must be right; the evaluation's #Panels without instruction is about 95% on seen
+    // types, so at most one of the twelve samples may miss a panel or have one too many.
+    assert!(wrong.iter().all(|(s, _)| *s != "tee"), "{wrong:?}");
+    assert!(wrong.len() <= 1, "{wrong:?}");
 }
 
 #[test]
