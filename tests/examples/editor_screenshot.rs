@@ -22,7 +22,7 @@ async fn main() {
         other => panic!("give the panel count of {other} here first"),
     };
     page.open_sample(&garment, panels).await;
-    page.click("#pattern-svg g[data-panel='front'] .sewing-line")
+    page.click("#pattern-svg g[data-panel='top_front'] .sewing-line")
         .await;
     page.type_prompt("no sleeves, add a hood please").await;
     page.script("window.scrollTo(0, 0); return true;").await;

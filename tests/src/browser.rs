@@ -4,6 +4,7 @@ use fantoccini::{Client, ClientBuilder};
 use hyper_util::client::legacy::connect::HttpConnector;
 use serde_json::{Value, json};
 use std::net::TcpListener;
+use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 use tempfile::TempDir;
@@ -31,6 +32,11 @@ const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 impl Browser {
     /// Starts chromedriver and a fresh headless Chromium profile in the given mode.
     pub async fn launch(mode: ComputeMode) -> Self {
+        Self::launch_with(mode, None).await
+    }
+
+    /// Like [`Browser::launch`], saving downloads into `downloads` without asking.
+    pub async fn launch_with(mode: ComputeMode, downloads: Option<&Path>) -> Self {
         let port = free_port();
         let mut driver = Command::new(std::env::var("CHROMEDRIVER").unwrap_or(CHROMEDRIVER.into()))
             .arg(format!("--port={port}"))
@@ -39,7 +45,7 @@ impl Browser {
             .spawn()
             .expect("chromedriver runs (the README's test command installs it)");
         let profile = tempfile::tempdir().expect("a temporary browser profile");
-        let capabilities = capabilities(mode, &profile);
+        let capabilities = capabilities(mode, &profile, downloads);
         let url = format!("http://127.0.0.1:{port}");
         let deadline = Instant::now() + Duration::from_secs(30);
         let client = loop {
@@ -77,7 +83,11 @@ impl Drop for Browser {
     }
 }
 
-fn capabilities(mode: ComputeMode, profile: &TempDir) -> serde_json::Map<String, Value> {
+fn capabilities(
+    mode: ComputeMode,
+    profile: &TempDir,
+    downloads: Option<&Path>,
+) -> serde_json::Map<String, Value> {
     let mut args = vec![
         "--headless".to_string(),
         "--no-sandbox".into(),
@@ -94,10 +104,15 @@ fn capabilities(mode: ComputeMode, profile: &TempDir) -> serde_json::Map<String,
         args.push("--enable-unsafe-webgpu".into());
     }
     let binary = std::env::var("CHROMIUM").unwrap_or(CHROMIUM.into());
-    let caps = json!({
-        "browserName": "chrome",
-        "goog:chromeOptions": { "binary": binary, "args": args },
-    });
+    let mut options = json!({ "binary": binary, "args": args });
+    if let Some(dir) = downloads {
+        options["prefs"] = json!({
+            "download.default_directory": dir.display().to_string(),
+            "download.prompt_for_download": false,
+            "profile.default_content_setting_values.automatic_downloads": 1,
+        });
+    }
+    let caps = json!({ "browserName": "chrome", "goog:chromeOptions": options });
     caps.as_object().cloned().expect("an object")
 }
 

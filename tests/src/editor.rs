@@ -19,9 +19,19 @@ pub struct EditorPage {
 impl EditorPage {
     /// Serves the built app and opens it in `mode`, waiting for start-up to finish.
     pub async fn open(mode: ComputeMode) -> Self {
+        Self::open_with(mode, "", None).await
+    }
+
+    /// Like [`EditorPage::open`], with `fragment` (e.g. `#design=v1.…`) after the app's address
+    /// and downloads saved into `downloads`.
+    pub async fn open_with(mode: ComputeMode, fragment: &str, downloads: Option<&Path>) -> Self {
         let server = StaticServer::start(&dist_dir());
-        let browser = Browser::launch(mode).await;
-        browser.client.goto(&server.url()).await.unwrap();
+        let browser = Browser::launch_with(mode, downloads).await;
+        browser
+            .client
+            .goto(&format!("{}{fragment}", server.url()))
+            .await
+            .unwrap();
         let status = wait_for_compute_status(&browser.client).await;
         assert_eq!(status.state, "ready", "{}", status.text);
         Self {
@@ -53,10 +63,100 @@ impl EditorPage {
 
     /// Opens a bundled sample and waits until its pattern has `panels` panels.
     pub async fn open_sample(&self, garment: &str, panels: usize) {
+        self.watch_scan_status().await;
         self.click(&format!("button[data-sample='{garment}']"))
             .await;
-        self.wait_for_scan_state("ready").await;
+        self.wait_for_work_done().await;
         self.wait_for_panel_count(panels).await;
+    }
+
+    /// Starts recording the `#scan-status` states from now on, for [`Self::wait_for_work_done`].
+    pub async fn watch_scan_status(&self) {
+        self.script(
+            r##"window.ptStates = [];
+               if (!window.ptStatusObserver) {
+                 window.ptStatusObserver = new MutationObserver(() => {
+                   const el = document.getElementById("scan-status");
+                   if (el && window.ptStates[window.ptStates.length - 1] !== el.dataset.state) {
+                     window.ptStates.push(el.dataset.state);
+                   }
+                 });
+                 window.ptStatusObserver.observe(document.body,
+                   { subtree: true, childList: true, attributes: true });
+               }
+               return true;"##,
+        )
+        .await;
+    }
+
+    /// Waits until `#scan-status` went `working` and then `ready` since the last
+    /// [`Self::watch_scan_status`]: a scan was opened or the pattern predicted again.
+    pub async fn wait_for_work_done(&self) {
+        wait_for_value(
+            self.client(),
+            r##"const s = window.ptStates || [];
+               const w = s.indexOf("working");
+               const el = document.getElementById("scan-status");
+               return w >= 0 && s.slice(w).includes("ready") && el.dataset.state === "ready"
+                 ? s : null;"##,
+            OPEN_TIMEOUT,
+        )
+        .await;
+    }
+
+    /// Clicks `selector` and waits until the pattern has been predicted again.
+    pub async fn click_and_repredict(&self, selector: &str) {
+        self.watch_scan_status().await;
+        self.click(selector).await;
+        self.wait_for_work_done().await;
+    }
+
+    /// The drawn panels' class slots, sorted.
+    pub async fn slots(&self) -> Vec<usize> {
+        let mut slots: Vec<usize> = self
+            .panels()
+            .await
+            .into_iter()
+            .filter_map(|p| p.1)
+            .collect();
+        slots.sort_unstable();
+        slots
+    }
+
+    /// Waits until the drawn panels' class slots are `slots` (sorted).
+    pub async fn wait_for_slots(&self, slots: &[usize]) {
+        let want = serde_json::to_string(slots).unwrap();
+        let script = format!(
+            r##"const s = [...document.querySelectorAll("#pattern-svg g[data-panel]")]
+                   .map(g => Number(g.dataset.slot)).sort((a, b) => a - b);
+               return JSON.stringify(s) === {want:?} ? s : null;"##
+        );
+        wait_for_value(self.client(), &script, OPEN_TIMEOUT).await;
+    }
+
+    /// Each stitch number's mark colours (one list per number), as drawn.
+    pub async fn stitch_marks(&self) -> Vec<Vec<String>> {
+        let value = self
+            .script(
+                r##"const m = {};
+                   for (const t of document.querySelectorAll("#pattern-svg text.stitch-number")) {
+                     (m[t.dataset.stitch] ||= []).push(t.getAttribute("fill"));
+                   }
+                   return Object.values(m);"##,
+            )
+            .await;
+        serde_json::from_value(value).unwrap()
+    }
+
+    /// The sewing-line path (`d`) of panel `name`, if it is drawn.
+    pub async fn outline(&self, name: &str) -> Option<String> {
+        let value = self
+            .script(&format!(
+                r##"const p = document.querySelector("#pattern-svg g[data-panel='{name}'] .sewing-line");
+                   return p ? p.getAttribute("d") : null;"##
+            ))
+            .await;
+        value.as_str().map(str::to_string)
     }
 
     /// Chooses `file` in the file picker, as a user would.

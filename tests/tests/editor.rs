@@ -1,5 +1,6 @@
-//! The editor in a real browser, with WebGPU and on the CPU: samples give their panels, edits
-//! change the pattern and undo restores it, and broken files give their message.
+//! The editor in a real browser with the trained network, with WebGPU and on the CPU: samples
+//! give their panels, edits predict the pattern again and undo restores it, and broken files give
+//! their message.
 
 use e2e::ComputeMode;
 use e2e::editor::EditorPage;
@@ -7,54 +8,32 @@ use e2e::page::wait_for_value;
 use std::path::PathBuf;
 use std::time::Duration;
 
-/// The tee's panels and their class slots (pattern/data/panel_classes).
-const TEE_PANELS: [(&str, usize); 6] = [
-    ("front", 0),
-    ("back", 2),
-    ("lfsleeve", 3),
-    ("lbsleeve", 4),
-    ("rfsleeve", 5),
-    ("rbsleeve", 6),
-];
+/// The class slots of the tee's six panels (pattern/data/panel_classes).
+const TEE_SLOTS: [usize; 6] = [0, 2, 3, 4, 5, 6];
 
 /// The four sleeve slots.
 const SLEEVE_SLOTS: [usize; 4] = [3, 4, 5, 6];
 
-fn sorted(mut v: Vec<(String, Option<usize>)>) -> Vec<(String, Option<usize>)> {
-    v.sort();
-    v
-}
-
-fn tee_panels() -> Vec<(String, Option<usize>)> {
-    sorted(
-        TEE_PANELS
-            .iter()
-            .map(|&(n, s)| (n.to_string(), Some(s)))
-            .collect(),
-    )
+/// Every stitch number is written once on each of its two edges, in one colour; there is one.
+async fn assert_stitches_pair_up(page: &EditorPage) {
+    let marks = page.stitch_marks().await;
+    assert!(
+        !marks.is_empty(),
+        "the network predicts at least one stitch"
+    );
+    for colours in &marks {
+        assert_eq!(colours.len(), 2, "{marks:?}");
+        assert_eq!(colours[0], colours[1], "{marks:?}");
+    }
 }
 
 async fn a_sample_gives_its_panels(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
-    page.open_sample("tee", TEE_PANELS.len()).await;
-    assert_eq!(sorted(page.panels().await), tee_panels());
-    // Each stitch number is written once on each of its two edges, in one colour.
-    let marks = page
-        .script(
-            r##"const m = {};
-               for (const t of document.querySelectorAll("#pattern-svg text.stitch-number")) {
-                 (m[t.dataset.stitch] ||= []).push(t.getAttribute("fill"));
-               }
-               return Object.values(m);"##,
-        )
-        .await;
-    let marks = marks.as_array().unwrap();
-    assert_eq!(marks.len(), 12, "the tee has 12 stitches: {marks:?}");
-    for colours in marks {
-        let colours = colours.as_array().unwrap();
-        assert_eq!(colours.len(), 2, "{marks:?}");
-        assert_eq!(colours[0], colours[1]);
-    }
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    assert_eq!(page.slots().await, TEE_SLOTS);
+    let names: Vec<String> = page.panels().await.into_iter().map(|p| p.0).collect();
+    assert!(names.contains(&"top_front".to_string()), "{names:?}");
+    assert_stitches_pair_up(&page).await;
     let points = page
         .script(r##"return document.getElementById("scan-canvas").dataset.points;"##)
         .await;
@@ -86,12 +65,12 @@ async fn a_sample_gives_its_panels(mode: ComputeMode) {
     page.click("#seam-allowance").await;
     assert_eq!(page.script(cut_lines).await.as_u64(), Some(0));
 
-    page.click("#pattern-svg g[data-panel='front'] .sewing-line")
+    page.click("#pattern-svg g[data-panel='top_front'] .sewing-line")
         .await;
     let info = page
         .script(r##"const p = document.getElementById("panel-info"); return p ? [p.dataset.panel, p.textContent] : null;"##)
         .await;
-    assert_eq!(info[0].as_str(), Some("front"), "{info:?}");
+    assert_eq!(info[0].as_str(), Some("top_front"), "{info:?}");
     assert!(
         info[1].as_str().unwrap().contains("Front bodice"),
         "{info:?}"
@@ -101,43 +80,67 @@ async fn a_sample_gives_its_panels(mode: ComputeMode) {
 
 async fn toggling_the_sleeves_off_removes_them_and_undo_restores(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
-    page.open_sample("tee", TEE_PANELS.len()).await;
-    for (done, slot) in SLEEVE_SLOTS.iter().enumerate() {
-        page.click(&format!("#slot-toggle-{slot}")).await;
-        page.wait_for_panel_count(TEE_PANELS.len() - done - 1).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    for slot in SLEEVE_SLOTS {
+        page.click_and_repredict(&format!("#slot-toggle-{slot}"))
+            .await;
     }
-    let left: Vec<String> = sorted(page.panels().await)
-        .into_iter()
-        .map(|p| p.0)
-        .collect();
-    assert_eq!(left, ["back", "front"]);
-    let stitches = page
-        .script(r##"return document.querySelectorAll("#pattern-svg text.stitch-number").length;"##)
-        .await;
-    assert_eq!(
-        stitches.as_u64(),
-        Some(8),
-        "the four seams of front and back stay, each numbered twice"
-    );
+    assert_eq!(page.slots().await, [0, 2]);
+    assert_stitches_pair_up(&page).await;
 
-    page.click("#undo").await;
-    page.wait_for_panel_count(3).await;
+    page.click_and_repredict("#undo").await;
+    assert_eq!(page.slots().await, [0, 2, 6]);
+    page.watch_scan_status().await;
     page.press_undo_keys(false).await;
-    page.wait_for_panel_count(4).await;
+    page.wait_for_work_done().await;
+    assert_eq!(page.slots().await, [0, 2, 5, 6]);
+    page.watch_scan_status().await;
     page.press_undo_keys(false).await;
-    page.click("#undo").await;
-    page.wait_for_panel_count(6).await;
-    assert_eq!(sorted(page.panels().await), tee_panels());
+    page.wait_for_work_done().await;
+    page.click_and_repredict("#undo").await;
+    assert_eq!(page.slots().await, TEE_SLOTS);
+    assert_stitches_pair_up(&page).await;
+    page.watch_scan_status().await;
     page.press_undo_keys(true).await;
-    page.wait_for_panel_count(5).await;
-    page.click("#redo").await;
-    page.wait_for_panel_count(4).await;
+    page.wait_for_work_done().await;
+    assert_eq!(page.slots().await, [0, 2, 4, 5, 6]);
+    page.click_and_repredict("#redo").await;
+    assert_eq!(page.slots().await, [0, 2, 5, 6]);
     page.close().await;
+}
+
+/// The slots a garment type uses, sorted.
+fn garment_slots(garment: &str) -> Vec<usize> {
+    let active = design::garment::garment_slots(garment).unwrap();
+    (0..active.len()).filter(|&s| active[s]).collect()
+}
+
+async fn a_prompt_changes_the_garment_and_undo_restores(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    page.type_prompt("make it a dress").await;
+    page.click_and_repredict("#prompt-apply").await;
+    let dress = garment_slots("dress");
+    assert_ne!(dress, TEE_SLOTS);
+    assert_eq!(page.slots().await, dress);
+    page.click_and_repredict("#undo").await;
+    assert_eq!(page.slots().await, TEE_SLOTS);
+    page.close().await;
+}
+
+#[tokio::test]
+async fn webgpu_a_prompt_makes_a_dress() {
+    a_prompt_changes_the_garment_and_undo_restores(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_a_prompt_makes_a_dress() {
+    a_prompt_changes_the_garment_and_undo_restores(ComputeMode::Cpu).await;
 }
 
 async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
-    page.open_sample("tee", TEE_PANELS.len()).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
     page.type_prompt("no sleeves with zorblax").await;
     let preview = page
         .script(
@@ -151,10 +154,10 @@ async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMod
     assert!(text.contains("sleeve"), "{text}");
     assert_eq!(preview[1].as_str(), Some("zorblax"), "{preview:?}");
     assert_eq!(page.panels().await.len(), 6, "nothing changes before Apply");
-    page.click("#prompt-apply").await;
-    page.wait_for_panel_count(2).await;
-    page.click("#undo").await;
-    page.wait_for_panel_count(6).await;
+    page.click_and_repredict("#prompt-apply").await;
+    assert_eq!(page.slots().await, [0, 2]);
+    page.click_and_repredict("#undo").await;
+    assert_eq!(page.slots().await, TEE_SLOTS);
     page.close().await;
 }
 
@@ -256,10 +259,10 @@ async fn cpu_each_broken_scan_gives_its_message() {
     each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::Cpu).await;
 }
 
-async fn a_sketch_prompts_its_slot_and_undo_takes_it_back(mode: ComputeMode) {
+async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
-    page.open_sample("tee", TEE_PANELS.len()).await;
-    page.click("#pattern-svg g[data-panel='back'] .sewing-line")
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    page.click("#pattern-svg g[data-panel='top_back'] .sewing-line")
         .await;
     let chosen = page
         .script(r##"return document.getElementById("sketch-slot").value;"##)
@@ -269,6 +272,7 @@ async fn a_sketch_prompts_its_slot_and_undo_takes_it_back(mode: ComputeMode) {
         Some("2"),
         "selecting a panel picks its slot"
     );
+    let before = page.outline("top_back").await.unwrap();
     let drawn = page
         .script(
             r##"const c = document.getElementById("sketch-canvas");
@@ -286,7 +290,7 @@ async fn a_sketch_prompts_its_slot_and_undo_takes_it_back(mode: ComputeMode) {
     let points = r##"const n = document.getElementById("sketch-canvas").dataset.points;
                      return n === "5" ? n : null;"##;
     wait_for_value(page.client(), points, Duration::from_secs(10)).await;
-    page.click("#sketch-apply").await;
+    page.click_and_repredict("#sketch-apply").await;
     let sketch_is = |state: &str| {
         format!(
             r##"const s = document.querySelector(".slot-toggle[data-slot='2']").dataset.sketch;
@@ -295,22 +299,26 @@ async fn a_sketch_prompts_its_slot_and_undo_takes_it_back(mode: ComputeMode) {
     };
     let (is_sketched, not_sketched) = (sketch_is("true"), sketch_is("false"));
     wait_for_value(page.client(), &is_sketched, Duration::from_secs(10)).await;
-    assert_eq!(page.panels().await.len(), 6, "a sketched slot stays on");
-    page.click("#undo").await;
+    assert_eq!(page.slots().await, TEE_SLOTS, "a sketched slot stays on");
+    let sketched = page.outline("top_back").await.unwrap();
+    assert_ne!(sketched, before, "the sketch reshapes the back bodice");
+    page.click_and_repredict("#undo").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
-    page.click("#redo").await;
+    assert_eq!(page.outline("top_back").await.unwrap(), before);
+    page.click_and_repredict("#redo").await;
     wait_for_value(page.client(), &is_sketched, Duration::from_secs(10)).await;
-    page.click("#sketch-clear").await;
+    assert_eq!(page.outline("top_back").await.unwrap(), sketched);
+    page.click_and_repredict("#sketch-clear").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
     page.close().await;
 }
 
 #[tokio::test]
 async fn webgpu_a_sketch_prompts_its_slot() {
-    a_sketch_prompts_its_slot_and_undo_takes_it_back(ComputeMode::WebGpu).await;
+    a_sketch_reshapes_its_panel_and_undo_takes_it_back(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
 async fn cpu_a_sketch_prompts_its_slot() {
-    a_sketch_prompts_its_slot_and_undo_takes_it_back(ComputeMode::Cpu).await;
+    a_sketch_reshapes_its_panel_and_undo_takes_it_back(ComputeMode::Cpu).await;
 }

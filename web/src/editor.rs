@@ -4,24 +4,29 @@ use std::rc::Rc;
 use std::sync::Arc;
 
 use design::{Design, Edit, Instruction};
+use leptos::ev;
 use leptos::prelude::*;
 use model::Device;
-use pattern::classes::PANEL_CLASS_COUNT;
+use pattern::classes::{CLASS_SLOTS, PANEL_CLASS_COUNT};
+use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
 
 use crate::browser::yield_to_browser;
+use crate::export_buttons::{ExportButtons, ExportSettings};
 use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
 use crate::pattern_view::PatternView;
 use crate::placement::placed_outlines;
-use crate::prediction::{EncodedScan, Network, Prediction, network};
+use crate::prediction::{EncodedScan, Network, Prediction, network, network_loaded};
 use crate::progress::{Progress, ScanStatus, Step};
 use crate::prompt_box::PromptBox;
 use crate::scan_open::{OpenedScan, open_scan};
 use crate::scan_opener::{ScanOpener, ScanSource};
 use crate::scan_view::ScanView;
+use crate::share_link::{ShareLink, design_fragment, open_fragment, share};
 use crate::sketch_pad::SketchPad;
 use crate::slot_toggles::SlotToggles;
 use crate::startup::Startup;
+use crate::units::Units;
 
 /// The design being edited, with each panel's slot.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,6 +50,25 @@ impl Editing {
                 prediction.pattern,
             ),
             panel_slots: prediction.panel_slots,
+        }
+    }
+
+    /// A design opened from a link: its panels are named by their class slot.
+    fn restored(design: Design) -> Editing {
+        let panel_slots = design
+            .pattern
+            .panels
+            .keys()
+            .filter_map(|name| {
+                CLASS_SLOTS
+                    .iter()
+                    .position(|(key, _)| key == name)
+                    .map(|slot| (name.clone(), slot))
+            })
+            .collect();
+        Editing {
+            design,
+            panel_slots,
         }
     }
 
@@ -90,13 +114,23 @@ async fn load(
     yield_to_browser().await;
     let predicted = async {
         let device = start_up_device(startup).await?;
+        if !network_loaded() {
+            progress.set(Progress::Working(Step::LoadingWeights));
+            yield_to_browser().await;
+        }
         let network = network(&device).await?;
+        progress.set(Progress::Working(Step::Predicting));
         let (encoded, prediction) = network.predict(&scan).await?;
         Ok((network, encoded, prediction))
     }
     .await;
     Ok((scan, predicted))
 }
+
+/// What the message line says about a design opened from a link.
+const RESTORED_NOTICE: &str = "This design was opened from a link, without its scan: the network \
+cannot predict again, so switching panels only shows or hides the saved ones. Open the scan to \
+predict anew.";
 
 /// The editor below the app's header.
 #[component]
@@ -111,6 +145,10 @@ pub fn Editor() -> impl IntoView {
     let startup = use_context::<RwSignal<Startup>>();
     let encoded = StoredValue::new_local(None::<(Rc<Network>, EncodedScan)>);
     let decoding = StoredValue::new(0u64);
+    let link = RwSignal::new(String::new());
+    let written = StoredValue::new(None::<String>);
+    let units = RwSignal::new(Units::Cm);
+    let seam = RwSignal::new(true);
 
     let on_open = Callback::new(move |source: ScanSource| {
         let ticket = opening.get_value() + 1;
@@ -152,6 +190,53 @@ pub fn Editor() -> impl IntoView {
                 }
             }
         });
+    });
+
+    let restore = move |fragment: String| {
+        if written.get_value().as_deref() == Some(fragment.as_str()) {
+            return;
+        }
+        match open_fragment(&fragment) {
+            Ok(design) => {
+                opening.set_value(opening.get_value() + 1);
+                decoding.set_value(decoding.get_value() + 1);
+                encoded.set_value(None);
+                let summary = format!(
+                    "{}: {} panels, opened from a link.",
+                    design.source,
+                    design.pattern.panels.len()
+                );
+                written.set_value(Some(fragment));
+                scan.set(None);
+                selected.set(None);
+                editing.set(Some(Editing::restored(design)));
+                progress.set(Progress::Ready(summary));
+                message.set(Some(Message::notice(RESTORED_NOTICE)));
+            }
+            Err(why) => message.set(Some(Message::error(why))),
+        }
+    };
+    if let Some(fragment) = design_fragment() {
+        restore(fragment);
+    }
+    let hash_changes = window_event_listener(ev::hashchange, move |_| {
+        if let Some(fragment) = design_fragment() {
+            restore(fragment);
+        }
+    });
+    on_cleanup(move || hash_changes.remove());
+    let on_copy = Callback::new(move |()| {
+        let Some(design) = editing.with_untracked(|e| e.as_ref().map(|e| e.design.clone())) else {
+            return;
+        };
+        // The browser reports the new fragment later, as a hashchange to be ignored.
+        match share(&design) {
+            Ok((fragment, url)) => {
+                written.set_value(Some(fragment));
+                link.set(url);
+            }
+            Err(why) => message.set(Some(Message::error(why))),
+        }
     });
 
     let instruction =
@@ -226,6 +311,21 @@ pub fn Editor() -> impl IntoView {
         })
     });
     let enabled = Signal::derive(move || editing.with(Option::is_some));
+    let settings = Signal::derive(move || ExportSettings {
+        units: units.get(),
+        seam_allowance_cm: if seam.get() {
+            DEFAULT_SEAM_ALLOWANCE_CM
+        } else {
+            0.0
+        },
+    });
+    let stem = Signal::derive(move || {
+        editing.with(|e| {
+            e.as_ref()
+                .map(|e| file_stem(&e.design.source))
+                .unwrap_or_default()
+        })
+    });
     Effect::new(move |_| {
         let slot = selected
             .get()
@@ -269,11 +369,34 @@ pub fn Editor() -> impl IntoView {
                     <PromptBox enabled=enabled on_edit=on_edit />
                     <SlotToggles instruction=instruction on_edit=on_edit />
                     <SketchPad enabled=enabled chosen=sketch_slot on_edit=on_edit />
+                    <ShareLink enabled=enabled link=link on_copy=on_copy />
+                    <ExportButtons shown=Signal::from(shown) settings=settings stem=stem message=message />
                 </div>
                 <div class="main">
-                    <PatternView shown=Signal::from(shown) selected=selected />
+                    <PatternView shown=Signal::from(shown) selected=selected units=units seam=seam />
                 </div>
             </div>
         </section>
+    }
+}
+
+/// A file name stem from a design's source: letters, digits, `-` and `_` kept, the rest `_`.
+fn file_stem(source: &str) -> String {
+    let base = source.rsplit(['/', '\\']).next().unwrap_or(source);
+    let base = base.split('.').next().unwrap_or(base);
+    let stem: String = base
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if stem.is_empty() {
+        "pattern".to_string()
+    } else {
+        stem
     }
 }

@@ -3,7 +3,9 @@
 mod adapter_info;
 mod app;
 mod browser;
+mod download;
 mod editor;
+mod export_buttons;
 mod history_buttons;
 mod message;
 mod offline;
@@ -18,6 +20,7 @@ mod prompt_box;
 mod scan_open;
 mod scan_opener;
 mod scan_view;
+mod share_link;
 mod sketch_pad;
 mod slot_toggles;
 mod startup;

@@ -27,14 +27,15 @@ struct Press {
     panned: bool,
 }
 
-/// The pattern editor for the shown pattern; `selected` is the selected panel's name.
+/// The pattern editor for the shown pattern; `selected` is the selected panel's name, `units`
+/// and `seam` the unit and seam-allowance switches.
 #[component]
 pub fn PatternView(
     shown: Signal<Option<Prediction>>,
     selected: RwSignal<Option<String>>,
+    units: RwSignal<Units>,
+    seam: RwSignal<bool>,
 ) -> impl IntoView {
-    let units = RwSignal::new(Units::Cm);
-    let seam = RwSignal::new(true);
     let sheet = Memo::new(move |_| {
         shown.get().map(|p| {
             let allowance = if seam.get() {

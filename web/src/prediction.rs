@@ -74,6 +74,11 @@ const WEIGHTS_URL: &str = "./weights/personaltailor.bpk";
 /// Where their network configuration is served.
 const CONFIG_URL: &str = "./weights/personaltailor.config.json";
 
+/// Whether the network's weights are already loaded, so that [`network`] fetches nothing.
+pub fn network_loaded() -> bool {
+    NETWORK.with(|n| n.borrow().is_some())
+}
+
 /// The network, fetching and loading its weights on `device` the first time.
 pub async fn network(device: &Device) -> Result<Rc<Network>, String> {
     if let Some(network) = NETWORK.with(|n| n.borrow().clone()) {

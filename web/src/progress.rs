@@ -9,6 +9,8 @@ pub enum Step {
     Reading,
     /// Sampling the point cloud from the mesh.
     Sampling,
+    /// Fetching and loading the network's weights (the first time only).
+    LoadingWeights,
     /// Running the network.
     Predicting,
 }
@@ -32,6 +34,7 @@ impl Step {
         match self {
             Step::Reading => "reading",
             Step::Sampling => "sampling",
+            Step::LoadingWeights => "loading-weights",
             Step::Predicting => "predicting",
         }
     }
@@ -41,6 +44,7 @@ impl Step {
         match self {
             Step::Reading => "Reading the scan…",
             Step::Sampling => "Sampling points from the scan…",
+            Step::LoadingWeights => "Loading the network…",
             Step::Predicting => "Predicting the sewing pattern…",
         }
     }

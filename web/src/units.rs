@@ -30,6 +30,14 @@ impl Units {
         }
     }
 
+    /// The same unit as the pattern exports name it.
+    pub fn export_units(self) -> pattern::export::Units {
+        match self {
+            Units::Cm => pattern::export::Units::Cm,
+            Units::Inch => pattern::export::Units::Inch,
+        }
+    }
+
     /// The short name used in the page's data attributes: `cm` or `in`.
     pub fn name(self) -> &'static str {
         match self {

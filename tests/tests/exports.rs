@@ -1,0 +1,121 @@
+//! Exports in a real browser: each button downloads the shown pattern, and each file reads back
+//! with the panels the editor shows.
+
+use e2e::ComputeMode;
+use e2e::editor::EditorPage;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// The class slots of the tee's six panels.
+const TEE_SLOTS: [usize; 6] = [0, 2, 3, 4, 5, 6];
+
+/// Waits until one finished download whose name ends with `tail` is in `dir`.
+async fn downloaded(dir: &Path, tail: &str) -> PathBuf {
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let names: Vec<PathBuf> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        let partial = names
+            .iter()
+            .any(|p| p.to_string_lossy().ends_with(".crdownload"));
+        if let Some(found) = names.iter().find(|p| p.to_string_lossy().ends_with(tail))
+            && !partial
+        {
+            return found.clone();
+        }
+        assert!(
+            Instant::now() < deadline,
+            "no *{tail} download in {names:?}"
+        );
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+}
+
+/// The MediaBox sizes of a PDF's pages, as written.
+fn media_boxes(pdf: &str) -> Vec<String> {
+    pdf.match_indices("/MediaBox [")
+        .map(|(at, _)| {
+            let rest = &pdf[at + "/MediaBox [".len()..];
+            rest[..rest.find(']').unwrap()].trim().to_string()
+        })
+        .collect()
+}
+
+/// How many `/Type /Page` objects (not `/Pages`) a PDF has.
+fn page_count(pdf: &str) -> usize {
+    pdf.match_indices("/Type /Page")
+        .filter(|(at, m)| !pdf[at + m.len()..].starts_with('s'))
+        .count()
+}
+
+fn check_pdf(path: &Path, size: &str) {
+    let bytes = std::fs::read(path).unwrap();
+    assert!(bytes.starts_with(b"%PDF"), "{}", path.display());
+    let text = String::from_utf8_lossy(&bytes);
+    assert!(page_count(&text) >= 2, "{}", path.display());
+    let boxes = media_boxes(&text);
+    assert_eq!(boxes.len(), page_count(&text), "{boxes:?}");
+    for b in &boxes {
+        let numbers: Vec<f64> = b.split_whitespace().map(|n| n.parse().unwrap()).collect();
+        let want: Vec<f64> = size
+            .split_whitespace()
+            .map(|n| n.parse().unwrap())
+            .collect();
+        assert_eq!(numbers.len(), 4, "{b}");
+        assert!(
+            numbers[2..]
+                .iter()
+                .zip(&want)
+                .all(|(a, b)| (a - b).abs() < 0.01),
+            "{}: {b} is not {size}",
+            path.display()
+        );
+    }
+}
+
+async fn every_export_reads_back(mode: ComputeMode) {
+    let dir = tempfile::tempdir().unwrap();
+    let page = EditorPage::open_with(mode, "", Some(dir.path())).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    let mut names: Vec<String> = page.panels().await.into_iter().map(|p| p.0).collect();
+    names.sort();
+    for id in ["svg", "json", "dxf", "pdf-a4", "pdf-letter"] {
+        page.click(&format!("#export-{id}")).await;
+    }
+
+    let svg = std::fs::read_to_string(downloaded(dir.path(), ".svg").await).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let mut drawn: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("g"))
+        .filter_map(|n| n.attribute("data-panel"))
+        .collect();
+    drawn.sort_unstable();
+    assert_eq!(drawn, names);
+
+    let json = std::fs::read_to_string(downloaded(dir.path(), ".json").await).unwrap();
+    let pattern = pattern::Pattern::from_json(&json).unwrap();
+    let mut read: Vec<&String> = pattern.panels.keys().collect();
+    read.sort();
+    assert_eq!(read, names.iter().collect::<Vec<_>>());
+
+    let dxf_path = downloaded(dir.path(), ".dxf").await;
+    let drawing = dxf::Drawing::load_file(dxf_path.to_str().unwrap()).unwrap();
+    assert_eq!(drawing.blocks().count(), names.len());
+
+    check_pdf(&downloaded(dir.path(), "-a4.pdf").await, "595.28 841.89");
+    check_pdf(&downloaded(dir.path(), "-letter.pdf").await, "612 792");
+    page.close().await;
+}
+
+#[tokio::test]
+async fn webgpu_every_export_reads_back() {
+    every_export_reads_back(ComputeMode::WebGpu).await;
+}
+
+#[tokio::test]
+async fn cpu_every_export_reads_back() {
+    every_export_reads_back(ComputeMode::Cpu).await;
+}

@@ -1,0 +1,179 @@
+//! The export buttons: the shown pattern as SVG, JSON, DXF or a tiled PDF on A4 or Letter.
+
+use leptos::prelude::*;
+use pattern::Pattern;
+use pattern::export::dxf::to_dxf;
+use pattern::export::pdf::{Paper, PdfOptions, to_tiled_pdf};
+use pattern::export::svg::{SvgOptions, to_svg};
+
+use crate::download::download;
+use crate::message::Message;
+use crate::prediction::Prediction;
+use crate::units::Units;
+
+/// One kind of file the editor exports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportFormat {
+    /// An SVG drawing, one `<g data-panel>` per panel.
+    Svg,
+    /// The pattern in its JSON format.
+    Json,
+    /// A DXF-AAMA drawing, one block per panel.
+    Dxf,
+    /// A tiled PDF on printer paper.
+    Pdf(Paper),
+}
+
+/// Every format, in the order of the buttons.
+const FORMATS: [ExportFormat; 5] = [
+    ExportFormat::Svg,
+    ExportFormat::Json,
+    ExportFormat::Dxf,
+    ExportFormat::Pdf(Paper::A4),
+    ExportFormat::Pdf(Paper::Letter),
+];
+
+/// What the editor exports: the shown pattern, in the editor's units and seam allowance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExportSettings {
+    /// The unit lengths are written in.
+    pub units: Units,
+    /// The seam allowance in cm (0 for none).
+    pub seam_allowance_cm: f64,
+}
+
+impl ExportFormat {
+    /// The button's id suffix and the file's name tail, e.g. `svg` or `pdf-a4`.
+    pub fn key(self) -> &'static str {
+        match self {
+            ExportFormat::Svg => "svg",
+            ExportFormat::Json => "json",
+            ExportFormat::Dxf => "dxf",
+            ExportFormat::Pdf(Paper::A4) => "pdf-a4",
+            ExportFormat::Pdf(Paper::Letter) => "pdf-letter",
+        }
+    }
+
+    /// The button's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            ExportFormat::Svg => "SVG",
+            ExportFormat::Json => "JSON",
+            ExportFormat::Dxf => "DXF",
+            ExportFormat::Pdf(Paper::A4) => "PDF (A4)",
+            ExportFormat::Pdf(Paper::Letter) => "PDF (Letter)",
+        }
+    }
+
+    /// The downloaded file's name for a design named `stem`.
+    pub fn file_name(self, stem: &str) -> String {
+        match self {
+            ExportFormat::Svg => format!("{stem}.svg"),
+            ExportFormat::Json => format!("{stem}.json"),
+            ExportFormat::Dxf => format!("{stem}.dxf"),
+            ExportFormat::Pdf(Paper::A4) => format!("{stem}-a4.pdf"),
+            ExportFormat::Pdf(Paper::Letter) => format!("{stem}-letter.pdf"),
+        }
+    }
+
+    /// The file's MIME type.
+    pub fn mime(self) -> &'static str {
+        match self {
+            ExportFormat::Svg => "image/svg+xml",
+            ExportFormat::Json => "application/json",
+            ExportFormat::Dxf => "application/dxf",
+            ExportFormat::Pdf(_) => "application/pdf",
+        }
+    }
+
+    /// The file's bytes for `pattern`.
+    pub fn bytes(self, pattern: &Pattern, settings: ExportSettings) -> Result<Vec<u8>, String> {
+        let units = settings.units.export_units();
+        match self {
+            ExportFormat::Svg => Ok(to_svg(
+                pattern,
+                &SvgOptions {
+                    seam_allowance_cm: settings.seam_allowance_cm,
+                    units,
+                },
+            )
+            .into_bytes()),
+            ExportFormat::Json => Ok(pattern.to_json().into_bytes()),
+            ExportFormat::Dxf => Ok(to_dxf(pattern, settings.seam_allowance_cm).into_bytes()),
+            ExportFormat::Pdf(paper) => to_tiled_pdf(
+                pattern,
+                &PdfOptions {
+                    paper,
+                    seam_allowance_cm: settings.seam_allowance_cm,
+                    units,
+                },
+            )
+            .map_err(|e| format!("the PDF could not be made: {e}")),
+        }
+    }
+}
+
+/// `#export-svg`, `#export-json`, `#export-dxf`, `#export-pdf-a4` and `#export-pdf-letter`.
+#[component]
+pub fn ExportButtons(
+    shown: Signal<Option<Prediction>>,
+    settings: Signal<ExportSettings>,
+    stem: Signal<String>,
+    message: RwSignal<Option<Message>>,
+) -> impl IntoView {
+    let buttons = FORMATS
+        .into_iter()
+        .map(|format| {
+            let save = move |_| {
+                let Some(shown) = shown.get_untracked() else {
+                    return;
+                };
+                let name = format.file_name(&stem.get_untracked());
+                let saved = format
+                    .bytes(&shown.pattern, settings.get_untracked())
+                    .and_then(|bytes| download(&name, format.mime(), &bytes));
+                if let Err(why) = saved {
+                    message.set(Some(Message::error(why)));
+                }
+            };
+            view! {
+                <button
+                    id=format!("export-{}", format.key())
+                    prop:disabled=move || shown.with(Option::is_none)
+                    on:click=save
+                >
+                    {format.label()}
+                </button>
+            }
+        })
+        .collect_view();
+    view! {
+        <div class="exports">
+            <span>"Export "</span>
+            {buttons}
+        </div>
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pattern::templates::template;
+    use wasm_bindgen_test::*;
+
+    #[wasm_bindgen_test]
+    fn every_format_exports_the_tee() {
+        let tee = template("tee").unwrap();
+        let settings = ExportSettings {
+            units: Units::Inch,
+            seam_allowance_cm: 1.0,
+        };
+        for format in FORMATS {
+            let bytes = format.bytes(&tee, settings).unwrap();
+            assert!(!bytes.is_empty(), "{format:?}");
+            assert!(format.file_name("tee").starts_with("tee"));
+        }
+        let pdf = ExportFormat::Pdf(Paper::A4).bytes(&tee, settings).unwrap();
+        assert!(pdf.starts_with(b"%PDF"));
+    }
+}
