@@ -224,6 +224,33 @@ pub fn euler_xyz_to_quaternion(degrees: [f64; 3]) -> [f32; 4] {
     q.map(|v| v as f32)
 }
 
+/// The row-major rotation matrix of the quaternion `[x, y, z, w]` (normalized first; the
+/// identity when it is zero).
+pub fn quaternion_to_matrix(q: [f32; 4]) -> [[f64; 3]; 3] {
+    let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
+    if norm.is_nan() || norm <= 1e-9 {
+        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    }
+    let [x, y, z, w] = q.map(|v| f64::from(v) / norm);
+    [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - z * w),
+            2.0 * (x * z + y * w),
+        ],
+        [
+            2.0 * (x * y + z * w),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - x * w),
+        ],
+        [
+            2.0 * (x * z - y * w),
+            2.0 * (y * z + x * w),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ]
+}
+
 /// The row-major matrix R = Rz·Ry·Rx of XYZ Euler angles in degrees.
 fn euler_xyz_to_matrix(degrees: [f64; 3]) -> [[f64; 3]; 3] {
     let [x, y, z] = degrees.map(f64::to_radians);
@@ -638,24 +665,7 @@ mod tests {
         }
         // Compare a general rotation with the matrix.
         let angles = [30.0, -50.0, 70.0];
-        let [x, y, z, w] = euler_xyz_to_quaternion(angles).map(f64::from);
-        let from_q = [
-            [
-                1.0 - 2.0 * (y * y + z * z),
-                2.0 * (x * y - z * w),
-                2.0 * (x * z + y * w),
-            ],
-            [
-                2.0 * (x * y + z * w),
-                1.0 - 2.0 * (x * x + z * z),
-                2.0 * (y * z - x * w),
-            ],
-            [
-                2.0 * (x * z - y * w),
-                2.0 * (y * z + x * w),
-                1.0 - 2.0 * (x * x + y * y),
-            ],
-        ];
+        let from_q = quaternion_to_matrix(euler_xyz_to_quaternion(angles));
         let m = euler_xyz_to_matrix(angles);
         for i in 0..3 {
             for j in 0..3 {

@@ -1,32 +1,7 @@
 //! Predicted rotations (unit quaternions) as the pattern format's XYZ Euler angles.
 
-use pattern::rotation::{Matrix3, matrix_to_euler_xyz};
-
-/// The rotation matrix of the quaternion `[x, y, z, w]` (normalized first; identity if zero).
-pub fn quaternion_to_matrix(q: [f32; 4]) -> Matrix3 {
-    let norm = q.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>().sqrt();
-    if norm.is_nan() || norm <= 1e-9 {
-        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    }
-    let [x, y, z, w] = q.map(|v| f64::from(v) / norm);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - z * w),
-            2.0 * (x * z + y * w),
-        ],
-        [
-            2.0 * (x * y + z * w),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - x * w),
-        ],
-        [
-            2.0 * (x * z - y * w),
-            2.0 * (y * z + x * w),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
+use model::dataset::quaternion_to_matrix;
+use pattern::rotation::matrix_to_euler_xyz;
 
 /// The XYZ Euler angles in degrees (R = Rz·Ry·Rx, the pattern format's convention) of the
 /// quaternion `[x, y, z, w]`.

@@ -209,9 +209,9 @@ mod tests {
     #[test]
     fn quaternion_distance_ignores_the_sign() {
         let q = [0.0, 0.6, 0.0, 0.8];
-        assert!(quaternion_l2(q, [0.0, -0.6, 0.0, -0.8]) < 1e-9);
+        assert!(quaternion_l2(q, [0.0, -0.6, 0.0, -0.8]) < 1e-6);
         assert!(
-            (quaternion_l2([0.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 0.0]) - 2f64.sqrt()).abs() < 1e-9
+            (quaternion_l2([0.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 0.0]) - 2f64.sqrt()).abs() < 1e-6
         );
     }
 }

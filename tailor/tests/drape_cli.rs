@@ -80,7 +80,11 @@ fn drape_writes_a_glb_and_png_and_reports_failed_checks() {
             .unwrap();
     let panels = torn["pattern"]["panels"].as_object_mut().unwrap();
     let (_, panel) = panels.iter_mut().next().unwrap();
-    panel["translation"][0] = serde_json::json!(1000.0);
+    for vertex in panel["vertices"].as_array_mut().unwrap() {
+        for coordinate in vertex.as_array_mut().unwrap() {
+            *coordinate = serde_json::json!(coordinate.as_f64().unwrap() * 0.3);
+        }
+    }
     let torn_path = dir.join("torn.json");
     std::fs::write(&torn_path, torn.to_string()).unwrap();
     let failed = dir.join("torn.glb");
@@ -94,7 +98,7 @@ fn drape_writes_a_glb_and_png_and_reports_failed_checks() {
     assert_eq!(
         out.status.code(),
         Some(1),
-        "a panel placed far from its seams cannot be sewn"
+        "a panel shrunk to 30% cannot be sewn to its full-size neighbour without over-stretching"
     );
     assert!(String::from_utf8_lossy(&out.stderr).contains("fails the checks"));
     assert!(

@@ -47,8 +47,8 @@ fn a_tiny_run_trains_resumes_and_evaluates() {
     std::fs::create_dir_all(&dir).unwrap();
     let weights = dir.join("tiny.bpk");
     let data = fixture(&dir);
-    let train = |steps: &str| {
-        tailor(&[
+    let train_with = |extra: &[&str]| {
+        let mut args = vec![
             "train",
             "--data",
             data.to_str().unwrap(),
@@ -56,6 +56,13 @@ fn a_tiny_run_trains_resumes_and_evaluates() {
             weights.to_str().unwrap(),
             "--size",
             "tiny",
+            "--quiet",
+        ];
+        args.extend_from_slice(extra);
+        tailor(&args)
+    };
+    let train = |steps: &str| {
+        train_with(&[
             "--batch",
             "2",
             "--steps",
@@ -64,7 +71,6 @@ fn a_tiny_run_trains_resumes_and_evaluates() {
             "2",
             "--seed",
             "3",
-            "--quiet",
         ])
     };
     check(&train("2"));
@@ -106,18 +112,7 @@ fn a_tiny_run_trains_resumes_and_evaluates() {
         assert_eq!(table["train"][key]["patterns"], 2, "{key}: {table}");
     }
     // Another seed must not resume this run's checkpoint.
-    let other = tailor(&[
-        "train",
-        "--data",
-        data.to_str().unwrap(),
-        "--out",
-        weights.to_str().unwrap(),
-        "--size",
-        "tiny",
-        "--steps",
-        "6",
-        "--quiet",
-    ]);
+    let other = train_with(&["--steps", "6"]);
     assert!(!other.status.success());
     assert!(String::from_utf8_lossy(&other.stderr).contains("another seed"));
 }
