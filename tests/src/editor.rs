@@ -123,6 +123,15 @@ impl EditorPage {
         slots
     }
 
+    /// Waits until the element `selector` shows text containing `needle`.
+    pub async fn wait_for_text(&self, selector: &str, needle: &str) {
+        let script = format!(
+            r##"const el = document.querySelector({selector:?});
+               return el && el.textContent.includes({needle:?}) ? el.textContent : null;"##
+        );
+        wait_for_value(self.client(), &script, OPEN_TIMEOUT).await;
+    }
+
     /// Waits until the drawn panels' class slots are `slots` (sorted).
     pub async fn wait_for_slots(&self, slots: &[usize]) {
         let want = serde_json::to_string(slots).unwrap();
