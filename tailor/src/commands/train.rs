@@ -61,6 +61,13 @@ pub struct Args {
     /// text, so the slot queries are constant) and no association loss.
     #[arg(long)]
     baseline: bool,
+    /// Start from these trained weights (fine-tuning) instead of fresh ones.
+    #[arg(long)]
+    init: Option<PathBuf>,
+    /// Share of examples that ask for every slot and leave the network to decide which panels
+    /// the scan has (the rest obey an instruction).
+    #[arg(long, default_value_t = 0.3)]
+    auto_share: f32,
     /// Write f32 weights instead of f16.
     #[arg(long)]
     full_precision: bool,
@@ -137,7 +144,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
             LossWeights::new().with_association(0.0),
         )
     } else {
-        (PromptMixing::new(), LossWeights::new())
+        (
+            PromptMixing::new().with_auto_share(args.auto_share),
+            LossWeights::new(),
+        )
     };
     let resumed_at = state.step;
     let bar = progress(&args, state.step);
@@ -238,7 +248,15 @@ fn resume_or_start(
     };
     let state_path = dir.join("state.json");
     let Ok(text) = fs::read_to_string(&state_path) else {
-        return Ok((config.init(device), fresh));
+        let model = match &args.init {
+            Some(path) => {
+                let bytes =
+                    fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+                load_weights(config.init(device), &bytes)?
+            }
+            None => config.init(device),
+        };
+        return Ok((model, fresh));
     };
     let state: RunState =
         serde_json::from_str(&text).with_context(|| format!("reading {}", state_path.display()))?;
@@ -363,6 +381,8 @@ fn finish(
             "learning_rate": args.lr,
             "size": args.size,
             "baseline": args.baseline,
+            "init": args.init,
+            "auto_share": args.auto_share,
             "training_seconds": state.seconds,
             "seconds_per_step": state.seconds / state.step.max(1) as f64,
             "weights_bytes": weights.len(),
