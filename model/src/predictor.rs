@@ -245,6 +245,15 @@ impl Predictor {
         })
     }
 
+    /// The presence confidence of every slot of `scan` with every slot asked for: the network's
+    /// vote on which panels the scan has, without masks, outlines or stitches.
+    pub async fn presence(&self, scan: &EncodedScan) -> Result<Vec<f32>, PredictionError> {
+        let prompts = self.prompt_batch(&Prompt::all_text())?;
+        let features = self.model.prompt_features(&prompts);
+        let slots = self.model.decode(&scan.scene, features, prompts.active);
+        read(sigmoid(slots.confidence_logits).flatten(0, 1)).await
+    }
+
     /// Decodes the pattern of `scan` under `prompt`, reusing the cached encoding.
     pub async fn decode(
         &self,

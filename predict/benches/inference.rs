@@ -10,8 +10,8 @@ use std::time::Instant;
 use futures_executor::block_on;
 use model::Device;
 use model::predictor::{Prompt, SlotPrompt};
-use predict::PatternPredictor;
-use scan_import::{read_scan, sample_points};
+use predict::{PatternPredictor, scan_cloud};
+use scan_import::read_scan;
 
 fn median_ms(mut times: Vec<f64>) -> (f64, f64, f64) {
     times.sort_by(f64::total_cmp);
@@ -40,12 +40,8 @@ fn main() {
     for round in 0..rounds {
         let started = Instant::now();
         let mesh = read_scan(&scan_bytes).unwrap();
-        let points: Vec<f32> = sample_points(&mesh, predictor.config().points, round as u64)
-            .into_iter()
-            .flatten()
-            .collect();
-        let scan = predictor.encode(&points).unwrap();
-        let first = block_on(predictor.predict(&scan, &Prompt::all_text())).unwrap();
+        let (scan, first) =
+            block_on(predictor.predict_cloud(&scan_cloud(&mesh, round as u64))).unwrap();
         full.push(started.elapsed().as_secs_f64() * 1e3);
         let mut prompt = Prompt::text(&[false; model::SLOT_COUNT]);
         for (_, slot) in &first.panel_slots {

@@ -15,6 +15,7 @@ use serde_json::json;
 
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
 use crate::placement::quaternion_to_euler_xyz;
+use crate::scan_cloud::{PRESENCE_VIEWS, network_points};
 
 /// Why a prediction could not be made.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -48,6 +49,27 @@ pub struct PredictedPattern {
     pub confidences: Vec<f32>,
     /// The network's raw output.
     pub prediction: Prediction,
+}
+
+/// A scan encoded for editing, with the network's vote on which panels it has.
+#[derive(Clone, Debug)]
+pub struct RecognizedScan {
+    /// The encoding of the scan's first view, which every prediction decodes.
+    pub scan: EncodedScan,
+    /// Each slot's presence confidence, averaged over the views.
+    pub confidences: Vec<f32>,
+}
+
+impl RecognizedScan {
+    /// Whether each slot is voted present.
+    pub fn found(&self) -> [bool; model::SLOT_COUNT] {
+        std::array::from_fn(|slot| self.confidences[slot] > DECISION_THRESHOLD)
+    }
+
+    /// The found slots asked for by text: the instruction that predicts the recognized garment.
+    pub fn prompt(&self) -> Prompt {
+        Prompt::text(&self.found())
+    }
 }
 
 /// The trained network ready to predict patterns on one device.
@@ -100,6 +122,41 @@ impl PatternPredictor {
             ));
         }
         Ok(self.inner.encode(points_cm))
+    }
+
+    /// Encodes a scan's cloud (see [`crate::scan_cloud`]) and votes on its panels: the presence
+    /// confidences of its disjoint views (up to [`PRESENCE_VIEWS`], as many as the cloud holds)
+    /// averaged, because one view's vote wavers where two garment types look alike (a tee and a
+    /// jacket differ by the front opening). The first view's encoding is kept for every
+    /// prediction.
+    pub async fn recognize(&self, cloud: &[[f32; 3]]) -> Result<RecognizedScan, PredictError> {
+        let count = self.config().points;
+        let views = (cloud.len() / count).clamp(1, PRESENCE_VIEWS);
+        let mut kept = None;
+        let mut confidences = vec![0.0; model::SLOT_COUNT];
+        for view in 0..views {
+            let scan = self.encode(&network_points(cloud, count, view))?;
+            for (sum, c) in confidences
+                .iter_mut()
+                .zip(self.inner.presence(&scan).await?)
+            {
+                *sum += c / views as f32;
+            }
+            kept.get_or_insert(scan);
+        }
+        let scan = kept.expect("at least one view");
+        Ok(RecognizedScan { scan, confidences })
+    }
+
+    /// Recognizes a scan's cloud and predicts the panels found; the returned encoding serves
+    /// every later edit.
+    pub async fn predict_cloud(
+        &self,
+        cloud: &[[f32; 3]],
+    ) -> Result<(EncodedScan, PredictedPattern), PredictError> {
+        let recognized = self.recognize(cloud).await?;
+        let predicted = self.predict(&recognized.scan, &recognized.prompt()).await?;
+        Ok((recognized.scan, predicted))
     }
 
     /// The pattern of `scan` under `prompt`.

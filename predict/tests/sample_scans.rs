@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 use design::{Instruction, interpret};
 use futures_executor::block_on;
 use model::Device;
-use model::predictor::Prompt;
 use pattern::Pattern;
 use pattern::validation::{Severity, validate};
 use predict::{PatternPredictor, PredictedPattern, instruction_prompt};
-use scan_import::{read_scan, sample_points};
+use predict::{SAMPLING_SEED, scan_cloud};
+use scan_import::read_scan;
 
 fn public() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../public")
@@ -23,13 +23,11 @@ fn predictor() -> PatternPredictor {
     PatternPredictor::from_bytes(&config, &bytes, Device::flex()).unwrap()
 }
 
-fn points_of(sample: &str, count: usize) -> Vec<f32> {
+/// The sample's cloud sampled with `seed` (the page uses [`SAMPLING_SEED`]).
+fn cloud_of(sample: &str, seed: u64) -> Vec<[f32; 3]> {
     let bytes = std::fs::read(public().join(format!("samples/{sample}.glb"))).unwrap();
     let mesh = read_scan(&bytes).unwrap();
-    sample_points(&mesh, count, 0)
-        .into_iter()
-        .flatten()
-        .collect()
+    scan_cloud(&mesh, seed)
 }
 
 fn truth(sample: &str) -> Pattern {
@@ -55,10 +53,8 @@ fn seen_samples_give_valid_patterns_with_their_panel_count() {
     let predictor = predictor();
     let mut wrong = Vec::new();
     for sample in pattern::templates::SEEN_TYPES {
-        let scan = predictor
-            .encode(&points_of(sample, predictor.config().points))
-            .unwrap();
-        let predicted = block_on(predictor.predict(&scan, &Prompt::all_text())).unwrap();
+        let (_, predicted) =
+            block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED))).unwrap();
         assert_valid(&predicted, sample);
         if predicted.pattern.panels.len() != truth(sample).panels.len() {
             wrong.push((sample, predicted.panel_slots));
@@ -73,10 +69,7 @@ fn seen_samples_give_valid_patterns_with_their_panel_count() {
 #[test]
 fn no_sleeves_removes_the_sleeves_and_keeps_the_rest() {
     let predictor = predictor();
-    let scan = predictor
-        .encode(&points_of("tee", predictor.config().points))
-        .unwrap();
-    let first = block_on(predictor.predict(&scan, &Prompt::all_text())).unwrap();
+    let (scan, first) = block_on(predictor.predict_cloud(&cloud_of("tee", SAMPLING_SEED))).unwrap();
     let mut active = vec![false; model::SLOT_COUNT];
     for slot in slots(&first) {
         active[slot] = true;
@@ -97,4 +90,23 @@ fn no_sleeves_removes_the_sleeves_and_keeps_the_rest() {
         .filter(|s| !sleeves.contains(s))
         .collect();
     assert_eq!(slots(&edited), kept);
+}
+
+#[test]
+fn the_tee_and_the_jacket_keep_their_panel_counts_whatever_the_sampling() {
+    // They differ by the jacket's split front (slot 1), the choice a single view wavers on.
+    let predictor = predictor();
+    for sample in ["tee", "jacket"] {
+        let want = truth(sample).panels.len();
+        for seed in 0..6 {
+            let (_, predicted) =
+                block_on(predictor.predict_cloud(&cloud_of(sample, seed))).unwrap();
+            assert_eq!(
+                predicted.pattern.panels.len(),
+                want,
+                "{sample} sampled with seed {seed}: {:?}",
+                predicted.panel_slots
+            );
+        }
+    }
 }

@@ -6,8 +6,6 @@ use std::rc::Rc;
 
 use design::Instruction;
 use model::Device;
-use model::dataset::resample_points;
-use model::predictor::Prompt;
 use pattern::Pattern;
 use pattern::export::layout::is_drawable;
 use predict::{PatternPredictor, instruction_prompt};
@@ -98,16 +96,13 @@ pub async fn network(device: &Device) -> Result<Rc<Network>, String> {
 pub struct EncodedScan(Rc<model::predictor::EncodedScan>);
 
 impl Network {
-    /// Encodes `scan` (as many of its points as the network reads, evenly chosen) and predicts
-    /// its pattern with every slot asked for: the network decides which panels it has.
+    /// Encodes `scan` and predicts its pattern: the network votes on which panels the scan has
+    /// (over several views of its cloud), then predicts those panels as if asked for them.
     pub async fn predict(&self, scan: &OpenedScan) -> Result<(EncodedScan, Prediction), String> {
-        let all: Vec<f32> = scan.points.iter().flatten().copied().collect();
-        let points = resample_points(&all, self.predictor.config().points);
-        let encoded = self.predictor.encode(&points).map_err(|e| e.to_string())?;
         yield_to_browser().await;
-        let predicted = self
+        let (encoded, predicted) = self
             .predictor
-            .predict(&encoded, &Prompt::all_text())
+            .predict_cloud(&scan.points)
             .await
             .map_err(|e| e.to_string())?;
         Ok((EncodedScan(Rc::new(encoded)), from_predicted(predicted)))

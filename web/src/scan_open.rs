@@ -9,12 +9,6 @@ use crate::browser::{fetch_bytes, file_bytes, yield_to_browser};
 use crate::progress::{Progress, Step};
 use crate::scan_opener::ScanSource;
 
-/// Points sampled from a scan for the network and the 3D view.
-pub const POINT_COUNT: usize = 4096;
-
-/// The seed of the point sampling, so that a scan always gives the same cloud.
-const SAMPLING_SEED: u64 = 7;
-
 /// A scan that was read: its name, its sample garment if it is one, and its points (cm).
 #[derive(Clone, Debug, PartialEq)]
 pub struct OpenedScan {
@@ -45,7 +39,7 @@ pub async fn open_scan(
         scan_import::read_scan(&bytes).map_err(|e| format!("Could not open {name}: {e}."))?;
     progress.set(Progress::Working(Step::Sampling));
     yield_to_browser().await;
-    let points = scan_import::sample_points(&mesh, POINT_COUNT, SAMPLING_SEED);
+    let points = predict::scan_cloud(&mesh, predict::SAMPLING_SEED);
     Ok(OpenedScan {
         name,
         sample: match source {

@@ -15,7 +15,7 @@ use anyhow::{Context, Result};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
 use model::Device;
-use model::dataset::{decode_points, load_example, resample_points, split_items};
+use model::dataset::{decode_points, load_example, split_items};
 use model::predictor::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
 use pattern::Pattern;
@@ -49,7 +49,7 @@ pub struct Args {
 /// One test garment read from the dataset.
 struct TestItem {
     garment_type: String,
-    points: Vec<f32>,
+    cloud: Vec<[f32; 3]>,
     truth: Vec<TruthPanel>,
     presence: Vec<bool>,
     stitches: Vec<(usize, usize)>,
@@ -81,14 +81,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let mut tallies: BTreeMap<String, Tally> = BTreeMap::new();
         for dir in &dirs {
             let item = read_item(dir, &config)?;
-            let scan = predictor.encode(&item.points)?;
+            let recognized = block_on(predictor.recognize(&item.cloud))?;
             let prompts = [
                 ("text", Prompt::text(&to_array(&item.presence))),
                 ("sketch", sketch_prompt(&item)),
-                ("no_instruction", Prompt::all_text()),
+                ("no_instruction", recognized.prompt()),
             ];
             for (name, prompt) in &prompts {
-                let prediction = block_on(predictor.predict(&scan, prompt))?.prediction;
+                let prediction = block_on(predictor.predict(&recognized.scan, prompt))?.prediction;
                 for (source_name, source) in [
                     ("mask", OutlineSource::Mask),
                     ("learned", OutlineSource::Learned),
@@ -208,7 +208,11 @@ fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Resul
         .collect();
     Ok(TestItem {
         garment_type: meta["type"].as_str().unwrap_or_default().to_string(),
-        points: resample_points(&points_file.positions, config.points),
+        cloud: points_file
+            .positions
+            .chunks_exact(3)
+            .map(|p| [p[0], p[1], p[2]])
+            .collect(),
         truth,
         presence: example.presence.clone(),
         stitches: example.outline.map(|o| o.stitches).unwrap_or_default(),
@@ -233,11 +237,11 @@ fn personalize(
         let count = scans.len().min(10);
         for (index, item) in scans.iter().take(count).enumerate() {
             let target = &targets[index % targets.len()];
-            let scan = predictor.encode(&item.points)?;
+            let recognized = block_on(predictor.recognize(&item.cloud))?;
             let predict = |prompt: &Prompt| -> Result<PredictedPattern> {
-                Ok(block_on(predictor.predict(&scan, prompt))?)
+                Ok(block_on(predictor.predict(&recognized.scan, prompt))?)
             };
-            let before = predict(&Prompt::all_text())?;
+            let before = predict(&recognized.prompt())?;
             let text = predict(&Prompt::text(&to_array(&target.presence)))?;
             let sketch = predict(&sketch_prompt(target))?;
             for (sum, p) in sums.iter_mut().zip([&before, &text, &sketch]) {

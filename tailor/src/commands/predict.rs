@@ -11,10 +11,9 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, bail};
 use design::{Instruction, interpret};
 use futures_executor::block_on;
-use model::predictor::Prompt;
 use pattern::export::svg::{SvgOptions, to_svg};
-use predict::{OutlineSource, instruction_prompt};
-use scan_import::{read_scan, sample_points};
+use predict::{OutlineSource, SAMPLING_SEED, instruction_prompt, scan_cloud};
+use scan_import::read_scan;
 
 use super::eval::load_predictor;
 
@@ -38,8 +37,8 @@ pub struct Args {
     /// Take panel outlines from the vectorized masks instead of the learned outline head.
     #[arg(long)]
     mask_outlines: bool,
-    /// The seed of the point sampling.
-    #[arg(long, default_value_t = 0)]
+    /// The seed of the point sampling (the web page's by default).
+    #[arg(long, default_value_t = SAMPLING_SEED)]
     seed: u64,
 }
 
@@ -56,12 +55,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         OutlineSource::Learned
     };
     let predictor = load_predictor(&args.weights)?.with_outline_source(source);
-    let points: Vec<f32> = sample_points(&mesh, predictor.config().points, args.seed)
-        .into_iter()
-        .flatten()
-        .collect();
-    let scan = predictor.encode(&points)?;
-    let mut predicted = block_on(predictor.predict(&scan, &Prompt::all_text()))?;
+    let (scan, mut predicted) = block_on(predictor.predict_cloud(&scan_cloud(&mesh, args.seed)))?;
     if let Some(text) = &args.prompt {
         let understood = interpret(text);
         if !understood.unknown.is_empty() {
