@@ -6,6 +6,9 @@ use fantoccini::{Client, Locator};
 use std::path::Path;
 use std::time::Duration;
 
+/// The class slots of the tee sample's six panels (pattern/data/panel_classes).
+pub const TEE_SLOTS: [usize; 6] = [0, 2, 3, 4, 5, 6];
+
 /// How long opening a scan and predicting its pattern may take.
 const OPEN_TIMEOUT: Duration = Duration::from_secs(90);
 
@@ -13,7 +16,7 @@ const OPEN_TIMEOUT: Duration = Duration::from_secs(90);
 pub struct EditorPage {
     /// The browser showing the app.
     pub browser: Browser,
-    _server: StaticServer,
+    server: StaticServer,
 }
 
 impl EditorPage {
@@ -34,15 +37,34 @@ impl EditorPage {
             .unwrap();
         let status = wait_for_compute_status(&browser.client).await;
         assert_eq!(status.state, "ready", "{}", status.text);
-        Self {
-            browser,
-            _server: server,
-        }
+        Self { browser, server }
     }
 
     /// The WebDriver session.
     pub fn client(&self) -> &Client {
         &self.browser.client
+    }
+
+    /// Stops the app's server and checks that its port is closed: the network is gone.
+    pub fn stop_server(&mut self) {
+        self.server.stop();
+        assert!(
+            std::net::TcpStream::connect(("127.0.0.1", self.server.port())).is_err(),
+            "the server is really gone"
+        );
+    }
+
+    /// The app's address (without a fragment).
+    pub fn url(&self) -> String {
+        self.server.url()
+    }
+
+    /// The share link the page shows after "Copy link".
+    pub async fn share_link(&self) -> String {
+        let value = self
+            .script(r##"return document.getElementById("share-link").value;"##)
+            .await;
+        value.as_str().unwrap().to_string()
     }
 
     /// Ends the browser session.

@@ -2,6 +2,7 @@
 //! Chromium through chromedriver, as a user would use the page.
 
 pub mod browser;
+pub mod downloads;
 pub mod editor;
 pub mod page;
 pub mod server;

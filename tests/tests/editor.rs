@@ -3,13 +3,10 @@
 //! their message.
 
 use e2e::ComputeMode;
-use e2e::editor::EditorPage;
+use e2e::editor::{EditorPage, TEE_SLOTS};
 use e2e::page::wait_for_value;
 use std::path::PathBuf;
 use std::time::Duration;
-
-/// The class slots of the tee's six panels (pattern/data/panel_classes).
-const TEE_SLOTS: [usize; 6] = [0, 2, 3, 4, 5, 6];
 
 /// The four sleeve slots.
 const SLEEVE_SLOTS: [usize; 4] = [3, 4, 5, 6];
@@ -37,7 +34,8 @@ async fn a_sample_gives_its_panels(mode: ComputeMode) {
     let points = page
         .script(r##"return document.getElementById("scan-canvas").dataset.points;"##)
         .await;
-    assert_eq!(points.as_str(), Some("4096"));
+    // predict::SCAN_POINTS: four views of the network's 2048 points.
+    assert_eq!(points.as_str(), Some("8192"));
     let lengths = page
         .script(
             r##"return [...document.querySelectorAll("#pattern-svg path.edge title")]
@@ -130,13 +128,11 @@ async fn a_prompt_changes_the_garment_and_undo_restores(mode: ComputeMode) {
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_a_prompt_makes_a_dress() {
     a_prompt_changes_the_garment_and_undo_restores(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_a_prompt_makes_a_dress() {
     a_prompt_changes_the_garment_and_undo_restores(ComputeMode::Cpu).await;
 }
@@ -223,49 +219,41 @@ async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: Comp
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_a_sample_gives_its_panels() {
     a_sample_gives_its_panels(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_a_sample_gives_its_panels() {
     a_sample_gives_its_panels(ComputeMode::Cpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_toggling_the_sleeves_off_removes_them_and_undo_restores() {
     toggling_the_sleeves_off_removes_them_and_undo_restores(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_toggling_the_sleeves_off_removes_them_and_undo_restores() {
     toggling_the_sleeves_off_removes_them_and_undo_restores(ComputeMode::Cpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_a_prompt_preview_names_unknown_words() {
     a_prompt_preview_names_unknown_words_before_it_applies(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_a_prompt_preview_names_unknown_words() {
     a_prompt_preview_names_unknown_words_before_it_applies(ComputeMode::Cpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_each_broken_scan_gives_its_message() {
     each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_each_broken_scan_gives_its_message() {
     each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::Cpu).await;
 }
@@ -327,13 +315,11 @@ async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_a_sketch_prompts_its_slot() {
     a_sketch_reshapes_its_panel_and_undo_takes_it_back(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_a_sketch_prompts_its_slot() {
     a_sketch_reshapes_its_panel_and_undo_takes_it_back(ComputeMode::Cpu).await;
 }

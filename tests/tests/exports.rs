@@ -2,36 +2,9 @@
 //! with the panels the editor shows.
 
 use e2e::ComputeMode;
-use e2e::editor::EditorPage;
-use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
-
-/// The class slots of the tee's six panels.
-const TEE_SLOTS: [usize; 6] = [0, 2, 3, 4, 5, 6];
-
-/// Waits until one finished download whose name ends with `tail` is in `dir`.
-async fn downloaded(dir: &Path, tail: &str) -> PathBuf {
-    let deadline = Instant::now() + Duration::from_secs(30);
-    loop {
-        let names: Vec<PathBuf> = std::fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .collect();
-        let partial = names
-            .iter()
-            .any(|p| p.to_string_lossy().ends_with(".crdownload"));
-        if let Some(found) = names.iter().find(|p| p.to_string_lossy().ends_with(tail))
-            && !partial
-        {
-            return found.clone();
-        }
-        assert!(
-            Instant::now() < deadline,
-            "no *{tail} download in {names:?}"
-        );
-        tokio::time::sleep(Duration::from_millis(200)).await;
-    }
-}
+use e2e::downloads::downloaded;
+use e2e::editor::{EditorPage, TEE_SLOTS};
+use std::path::Path;
 
 /// The MediaBox sizes of a PDF's pages, as written.
 fn media_boxes(pdf: &str) -> Vec<String> {
@@ -111,13 +84,11 @@ async fn every_export_reads_back(mode: ComputeMode) {
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_every_export_reads_back() {
     every_export_reads_back(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_every_export_reads_back() {
     every_export_reads_back(ComputeMode::Cpu).await;
 }

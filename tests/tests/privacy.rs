@@ -108,13 +108,11 @@ async fn every_request_stays_on_the_app(mode: ComputeMode) {
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_every_request_stays_on_the_app() {
     every_request_stays_on_the_app(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_every_request_stays_on_the_app() {
     every_request_stays_on_the_app(ComputeMode::Cpu).await;
 }

@@ -4,22 +4,12 @@
 use design::link::{LinkError, decode, encode};
 use design::{Design, Instruction};
 use e2e::ComputeMode;
-use e2e::editor::EditorPage;
+use e2e::editor::{EditorPage, TEE_SLOTS};
 use pattern::templates::template;
-
-/// The class slots of the tee's six panels.
-const TEE_SLOTS: [usize; 6] = [0, 2, 3, 4, 5, 6];
 
 fn sorted(mut panels: Vec<(String, Option<usize>)>) -> Vec<(String, Option<usize>)> {
     panels.sort();
     panels
-}
-
-async fn share_link_value(page: &EditorPage) -> String {
-    let value = page
-        .script(r##"return document.getElementById("share-link").value;"##)
-        .await;
-    value.as_str().unwrap().to_string()
 }
 
 async fn a_copied_link_opens_in_a_fresh_browser(mode: ComputeMode) {
@@ -30,7 +20,7 @@ async fn a_copied_link_opens_in_a_fresh_browser(mode: ComputeMode) {
     assert_eq!(first.slots().await, TEE_SLOTS);
     let panels = sorted(first.panels().await);
     first.click("#copy-link").await;
-    let link = share_link_value(&first).await;
+    let link = first.share_link().await;
     let hash = first.script("return location.hash;").await;
     let fragment = &link[link.find('#').expect("the link has a fragment")..];
     assert!(fragment.starts_with("#design=v1."), "{link}");
@@ -57,13 +47,11 @@ async fn a_copied_link_opens_in_a_fresh_browser(mode: ComputeMode) {
 }
 
 #[tokio::test]
-#[ignore = "on a clean build the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn webgpu_a_copied_link_opens_in_a_fresh_browser() {
     a_copied_link_opens_in_a_fresh_browser(ComputeMode::WebGpu).await;
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_a_copied_link_opens_in_a_fresh_browser() {
     a_copied_link_opens_in_a_fresh_browser(ComputeMode::Cpu).await;
 }
@@ -93,7 +81,6 @@ fn broken_links() -> Vec<(String, LinkError)> {
 }
 
 #[tokio::test]
-#[ignore = "on the CPU backend the committed weights give the tee sample a 7th panel (a slot near the 0.5 confidence threshold), so this flow fails; see the stop-2 note"]
 async fn cpu_broken_links_give_their_message_and_the_page_stays_usable() {
     let links = broken_links();
     assert!(
