@@ -19,8 +19,14 @@ use crate::stitch_graph::PanelEdges;
 use crate::text_prompts::{TEXT_EMBEDDING_DIM, TextPromptTable};
 use crate::weights::{WeightsError, load_weights};
 
-/// Probability above which a panel, an edge or a stitch counts as predicted.
+/// Probability above which a panel or an edge counts as predicted.
 pub const DECISION_THRESHOLD: f32 = 0.5;
+
+/// Probability from which a pair of edges may be stitched. Pairs are taken 1-to-1 by decreasing
+/// probability, so a low bar costs little precision: on the validation split (seen types) the
+/// shipped weights keep 100% stitch precision down to 0.005, while recall rises from 94.3% at
+/// 0.5 to 98.7% at this value.
+pub const STITCH_THRESHOLD: f32 = 0.02;
 
 /// What the user asks of one slot.
 #[derive(Clone, Debug, PartialEq)]
@@ -312,7 +318,7 @@ impl Predictor {
                 .map(|&v| v > 0.5)
                 .collect();
             let probabilities = read(stitch_probability.flatten(0, 2)).await?;
-            prediction.stitches = assign_stitches(&probabilities, &valid, DECISION_THRESHOLD);
+            prediction.stitches = assign_stitches(&probabilities, &valid, STITCH_THRESHOLD);
             let edges = read(outline.edges.flatten(0, 3)).await?;
             prediction.outlines = Some(PredictedOutlines {
                 max_edges: self.config.max_edges,

@@ -4,6 +4,7 @@
 use e2e::ComputeMode;
 use e2e::downloads::downloaded;
 use e2e::editor::{EditorPage, TEE_SLOTS};
+use pattern::export::pdf::{Paper, PdfOptions, page_plan, printed_drawing};
 use std::path::Path;
 
 /// The MediaBox sizes of a PDF's pages, as written.
@@ -23,11 +24,19 @@ fn page_count(pdf: &str) -> usize {
         .count()
 }
 
-fn check_pdf(path: &Path, size: &str) {
+/// The PDF at `path` has an overview page and one page per inked tile of `pattern` laid out for
+/// `paper` (with the editor's default seam allowance), each of `size` points.
+fn check_pdf(path: &Path, pattern: &pattern::Pattern, paper: Paper, size: &str) {
     let bytes = std::fs::read(path).unwrap();
     assert!(bytes.starts_with(b"%PDF"), "{}", path.display());
     let text = String::from_utf8_lossy(&bytes);
-    assert!(page_count(&text) >= 2, "{}", path.display());
+    let options = PdfOptions {
+        paper,
+        ..PdfOptions::default()
+    };
+    let (_, tiles) = page_plan(&printed_drawing(pattern, &options), paper).unwrap();
+    assert!(tiles.len() >= 2, "the tee spans several pages: {tiles:?}");
+    assert_eq!(page_count(&text), tiles.len() + 1, "{}", path.display());
     let boxes = media_boxes(&text);
     assert_eq!(boxes.len(), page_count(&text), "{boxes:?}");
     for b in &boxes {
@@ -78,8 +87,10 @@ async fn every_export_reads_back(mode: ComputeMode) {
     let drawing = dxf::Drawing::load_file(dxf_path.to_str().unwrap()).unwrap();
     assert_eq!(drawing.blocks().count(), names.len());
 
-    check_pdf(&downloaded(dir.path(), "-a4.pdf").await, "595.28 841.89");
-    check_pdf(&downloaded(dir.path(), "-letter.pdf").await, "612 792");
+    let a4 = downloaded(dir.path(), "-a4.pdf").await;
+    check_pdf(&a4, &pattern, Paper::A4, "595.28 841.89");
+    let letter = downloaded(dir.path(), "-letter.pdf").await;
+    check_pdf(&letter, &pattern, Paper::Letter, "612 792");
     page.close().await;
 }
 
