@@ -6,7 +6,6 @@ use std::sync::Arc;
 use leptos::html::Canvas;
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::CanvasRenderingContext2d;
 
 use crate::orbit::{Framing, Orbit};
 use crate::palette::slot_colour;
@@ -84,12 +83,7 @@ fn draw(
     );
     canvas.set_width(width as u32);
     canvas.set_height(height as u32);
-    let Some(context) = canvas
-        .get_context("2d")
-        .ok()
-        .flatten()
-        .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-    else {
+    let Some(context) = crate::browser::context_2d(canvas) else {
         return;
     };
     context.clear_rect(0.0, 0.0, width, height);

@@ -6,7 +6,6 @@ use leptos::prelude::*;
 use model::sketch_strokes::strokes_from_polyline;
 use pattern::classes::{PANEL_CLASS_COUNT, slot_display_name};
 use wasm_bindgen::JsCast;
-use web_sys::CanvasRenderingContext2d;
 
 /// The canvas's drawing size in pixels (it is square).
 const PAD_PIXELS: f64 = 220.0;
@@ -134,12 +133,7 @@ fn point_count(strokes: &[Vec<[f32; 2]>]) -> usize {
 }
 
 fn draw(canvas: &web_sys::HtmlCanvasElement, strokes: &[Vec<[f32; 2]>]) {
-    let Some(context) = canvas
-        .get_context("2d")
-        .ok()
-        .flatten()
-        .and_then(|c| c.dyn_into::<CanvasRenderingContext2d>().ok())
-    else {
+    let Some(context) = crate::browser::context_2d(canvas) else {
         return;
     };
     let (w, h) = (canvas.width() as f64, canvas.height() as f64);
