@@ -130,6 +130,16 @@ impl PatternPredictor {
     /// jacket differ by the front opening). The first view's encoding is kept for every
     /// prediction.
     pub async fn recognize(&self, cloud: &[[f32; 3]]) -> Result<RecognizedScan, PredictError> {
+        self.recognize_pausing(cloud, async || {}).await
+    }
+
+    /// [`Self::recognize`], awaiting `pause` after each view: a page hands the browser its turn
+    /// there, so that it stays responsive while the network runs on its thread.
+    pub async fn recognize_pausing(
+        &self,
+        cloud: &[[f32; 3]],
+        pause: impl AsyncFn(),
+    ) -> Result<RecognizedScan, PredictError> {
         let count = self.config().points;
         let views = (cloud.len() / count).clamp(1, PRESENCE_VIEWS);
         let mut kept = None;
@@ -143,6 +153,7 @@ impl PatternPredictor {
                 *sum += c / views as f32;
             }
             kept.get_or_insert(scan);
+            pause().await;
         }
         let scan = kept.expect("at least one view");
         Ok(RecognizedScan { scan, confidences })

@@ -99,13 +99,20 @@ impl Network {
     /// Encodes `scan` and predicts its pattern: the network votes on which panels the scan has
     /// (over several views of its cloud), then predicts those panels as if asked for them.
     pub async fn predict(&self, scan: &OpenedScan) -> Result<(EncodedScan, Prediction), String> {
-        yield_to_browser().await;
-        let (encoded, predicted) = self
+        let recognized = self
             .predictor
-            .predict_cloud(&scan.points)
+            .recognize_pausing(&scan.points, yield_to_browser)
             .await
             .map_err(|e| e.to_string())?;
-        Ok((EncodedScan(Rc::new(encoded)), from_predicted(predicted)))
+        let predicted = self
+            .predictor
+            .predict(&recognized.scan, &recognized.prompt())
+            .await
+            .map_err(|e| e.to_string())?;
+        Ok((
+            EncodedScan(Rc::new(recognized.scan)),
+            from_predicted(predicted),
+        ))
     }
 
     /// The pattern of an encoded scan under `instruction` (decoder only).
