@@ -34,8 +34,10 @@ async fn a_sample_gives_its_panels(mode: ComputeMode) {
     let points = page
         .script(r##"return document.getElementById("scan-canvas").dataset.points;"##)
         .await;
-    // predict::SCAN_POINTS: four views of the network's 2048 points.
-    assert_eq!(points.as_str(), Some("8192"));
+    assert_eq!(
+        points.as_str(),
+        Some(predict::SCAN_POINTS.to_string().as_str())
+    );
     let lengths = page
         .script(
             r##"return [...document.querySelectorAll("#pattern-svg path.edge title")]
@@ -177,6 +179,13 @@ fn broken_scans(dir: &std::path::Path) -> Vec<(PathBuf, &'static str)> {
           "min":[0,0,0],"max":[30,40,0]}],
         "bufferViews":[{"buffer":0,"byteLength":36}],
         "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAADwQQAAAAAAAAAAAAAAAAAAIEIAAAAA"}]}"##;
+    let meshopt = draco.replace("KHR_draco_mesh_compression", "EXT_meshopt_compression");
+    let points = triangle.replace(
+        r#"{"attributes":{"POSITION":0}}"#,
+        r#"{"attributes":{"POSITION":0},"mode":0}"#,
+    );
+    assert_ne!(points, triangle);
+    let huge = vec![b' '; (scan_import::MAX_FILE_BYTES + 1024 * 1024) as usize];
     let files: Vec<(&str, Vec<u8>, &str)> = vec![
         (
             "notes.glb",
@@ -185,6 +194,13 @@ fn broken_scans(dir: &std::path::Path) -> Vec<(PathBuf, &'static str)> {
         ),
         ("truncated.glb", tee[..tee.len() / 3].to_vec(), "truncated"),
         ("draco.gltf", draco.as_bytes().to_vec(), "Draco"),
+        ("meshopt.gltf", meshopt.into_bytes(), "meshopt-compressed"),
+        ("points.gltf", points.into_bytes(), "no triangle meshes"),
+        (
+            "huge.glb",
+            huge,
+            "too large: 65.0 MiB, the limit is 64.0 MiB",
+        ),
         ("triangle.gltf", triangle.as_bytes().to_vec(), "1 triangle"),
     ];
     files
