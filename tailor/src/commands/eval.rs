@@ -19,7 +19,9 @@ use model::dataset::{decode_points, load_example, split_items};
 use model::predictor::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
 use pattern::Pattern;
-use predict::{OutlineSource, PatternPredictor, PredictedPattern, prediction_to_pattern};
+use predict::{
+    OutlineSource, PatternPredictor, PredictedPattern, RecognizedScan, prediction_to_pattern,
+};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
 use serde_json::{Value, json};
@@ -44,6 +46,11 @@ pub struct Args {
     /// The splits evaluated.
     #[arg(long, num_args = 1.., default_values_t = ["test_seen".to_string(), "test_unseen".to_string()])]
     splits: Vec<String>,
+    /// The weights are the baseline's (`tailor train --baseline`), which takes no instruction:
+    /// without one it predicts with every slot asked for (one view) and keeps the slots it is
+    /// confident of, instead of the voted slot set asked for as an instruction.
+    #[arg(long)]
+    baseline: bool,
 }
 
 /// One test garment read from the dataset.
@@ -85,7 +92,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             let prompts = [
                 ("text", Prompt::text(&to_array(&item.presence))),
                 ("sketch", sketch_prompt(&item)),
-                ("no_instruction", recognized.prompt()),
+                ("no_instruction", uninstructed(&recognized, args.baseline)),
             ];
             for (name, prompt) in &prompts {
                 let prediction = block_on(predictor.predict(&recognized.scan, prompt))?.prediction;
@@ -119,7 +126,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         print_split(split, &summaries);
         table.insert(split.clone(), Value::Object(summaries));
     }
-    let personalization = personalize(&predictor, &items_by_type)?;
+    let personalization = personalize(&predictor, &items_by_type, args.baseline)?;
     print_personalization(&personalization);
     table.insert("personalization".into(), personalization);
     if let Some(path) = &args.json {
@@ -127,6 +134,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
             .with_context(|| format!("writing {}", path.display()))?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The prompt of a prediction without instruction: the voted slots asked for, or every slot
+/// for the baseline.
+fn uninstructed(recognized: &RecognizedScan, baseline: bool) -> Prompt {
+    if baseline {
+        Prompt::all_text()
+    } else {
+        recognized.prompt()
+    }
 }
 
 /// The predictor of `weights` and the configuration beside them, on the CPU.
@@ -225,6 +242,7 @@ fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Resul
 fn personalize(
     predictor: &PatternPredictor,
     items_by_type: &BTreeMap<String, Vec<TestItem>>,
+    baseline: bool,
 ) -> Result<Value> {
     let mut cases = serde_json::Map::new();
     let mut means = [0.0f64; 3];
@@ -241,7 +259,7 @@ fn personalize(
             let predict = |prompt: &Prompt| -> Result<PredictedPattern> {
                 Ok(block_on(predictor.predict(&recognized.scan, prompt))?)
             };
-            let before = predict(&recognized.prompt())?;
+            let before = predict(&uninstructed(&recognized, baseline))?;
             let text = predict(&Prompt::text(&to_array(&target.presence)))?;
             let sketch = predict(&sketch_prompt(target))?;
             for (sum, p) in sums.iter_mut().zip([&before, &text, &sketch]) {
