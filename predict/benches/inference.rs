@@ -10,7 +10,7 @@ use std::time::Instant;
 use futures_executor::block_on;
 use model::Device;
 use model::predictor::{Prompt, SlotPrompt};
-use predict::{PatternPredictor, scan_cloud};
+use predict::{PatternPredictor, no_pause, scan_cloud};
 use scan_import::read_scan;
 
 fn median_ms(mut times: Vec<f64>) -> (f64, f64, f64) {
@@ -41,7 +41,7 @@ fn main() {
         let started = Instant::now();
         let mesh = read_scan(&scan_bytes).unwrap();
         let (scan, first) =
-            block_on(predictor.predict_cloud(&scan_cloud(&mesh, round as u64))).unwrap();
+            block_on(predictor.predict_cloud(&scan_cloud(&mesh, round as u64), no_pause)).unwrap();
         full.push(started.elapsed().as_secs_f64() * 1e3);
         let mut prompt = Prompt::text(&[false; model::SLOT_COUNT]);
         for (_, slot) in &first.panel_slots {

@@ -72,6 +72,9 @@ impl RecognizedScan {
     }
 }
 
+/// The pause of a caller that need not hand control back between steps.
+pub async fn no_pause() {}
+
 /// The trained network ready to predict patterns on one device.
 #[derive(Debug)]
 pub struct PatternPredictor {
@@ -128,14 +131,9 @@ impl PatternPredictor {
     /// confidences of its disjoint views (up to [`PRESENCE_VIEWS`], as many as the cloud holds)
     /// averaged, because one view's vote wavers where two garment types look alike (a tee and a
     /// jacket differ by the front opening). The first view's encoding is kept for every
-    /// prediction.
-    pub async fn recognize(&self, cloud: &[[f32; 3]]) -> Result<RecognizedScan, PredictError> {
-        self.recognize_pausing(cloud, async || {}).await
-    }
-
-    /// [`Self::recognize`], awaiting `pause` after each view: a page hands the browser its turn
-    /// there, so that it stays responsive while the network runs on its thread.
-    pub async fn recognize_pausing(
+    /// prediction. `pause` is awaited after each view: a page hands the browser its turn there,
+    /// so that it stays responsive while the network runs on its thread ([`no_pause`] elsewhere).
+    pub async fn recognize(
         &self,
         cloud: &[[f32; 3]],
         pause: impl AsyncFn(),
@@ -159,13 +157,14 @@ impl PatternPredictor {
         Ok(RecognizedScan { scan, confidences })
     }
 
-    /// Recognizes a scan's cloud and predicts the panels found; the returned encoding serves
-    /// every later edit.
+    /// Recognizes a scan's cloud (pausing as [`Self::recognize`] does) and predicts the panels
+    /// found; the returned encoding serves every later edit.
     pub async fn predict_cloud(
         &self,
         cloud: &[[f32; 3]],
+        pause: impl AsyncFn(),
     ) -> Result<(EncodedScan, PredictedPattern), PredictError> {
-        let recognized = self.recognize(cloud).await?;
+        let recognized = self.recognize(cloud, pause).await?;
         let predicted = self.predict(&recognized.scan, &recognized.prompt()).await?;
         Ok((recognized.scan, predicted))
     }

@@ -9,7 +9,7 @@ use model::Device;
 use pattern::Pattern;
 use pattern::validation::{Severity, validate};
 use predict::{PatternPredictor, PredictedPattern, instruction_prompt};
-use predict::{SAMPLING_SEED, scan_cloud};
+use predict::{SAMPLING_SEED, no_pause, scan_cloud};
 use scan_import::read_scan;
 
 fn public() -> PathBuf {
@@ -54,7 +54,7 @@ fn seen_samples_give_valid_patterns_with_their_panel_count() {
     let mut wrong = Vec::new();
     for sample in pattern::templates::SEEN_TYPES {
         let (_, predicted) =
-            block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED))).unwrap();
+            block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
         assert_valid(&predicted, sample);
         if predicted.pattern.panels.len() != truth(sample).panels.len() {
             wrong.push((sample, predicted.panel_slots));
@@ -69,7 +69,8 @@ fn seen_samples_give_valid_patterns_with_their_panel_count() {
 #[test]
 fn no_sleeves_removes_the_sleeves_and_keeps_the_rest() {
     let predictor = predictor();
-    let (scan, first) = block_on(predictor.predict_cloud(&cloud_of("tee", SAMPLING_SEED))).unwrap();
+    let (scan, first) =
+        block_on(predictor.predict_cloud(&cloud_of("tee", SAMPLING_SEED), no_pause)).unwrap();
     let mut active = vec![false; model::SLOT_COUNT];
     for slot in slots(&first) {
         active[slot] = true;
@@ -100,7 +101,7 @@ fn the_tee_and_the_jacket_keep_their_panel_counts_whatever_the_sampling() {
         let want = truth(sample).panels.len();
         for seed in 0..6 {
             let (_, predicted) =
-                block_on(predictor.predict_cloud(&cloud_of(sample, seed))).unwrap();
+                block_on(predictor.predict_cloud(&cloud_of(sample, seed), no_pause)).unwrap();
             assert_eq!(
                 predicted.pattern.panels.len(),
                 want,

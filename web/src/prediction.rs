@@ -99,20 +99,12 @@ impl Network {
     /// Encodes `scan` and predicts its pattern: the network votes on which panels the scan has
     /// (over several views of its cloud), then predicts those panels as if asked for them.
     pub async fn predict(&self, scan: &OpenedScan) -> Result<(EncodedScan, Prediction), String> {
-        let recognized = self
+        let (encoded, predicted) = self
             .predictor
-            .recognize_pausing(&scan.points, yield_to_browser)
+            .predict_cloud(&scan.points, yield_to_browser)
             .await
             .map_err(|e| e.to_string())?;
-        let predicted = self
-            .predictor
-            .predict(&recognized.scan, &recognized.prompt())
-            .await
-            .map_err(|e| e.to_string())?;
-        Ok((
-            EncodedScan(Rc::new(recognized.scan)),
-            from_predicted(predicted),
-        ))
+        Ok((EncodedScan(Rc::new(encoded)), from_predicted(predicted)))
     }
 
     /// The pattern of an encoded scan under `instruction` (decoder only).

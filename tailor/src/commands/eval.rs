@@ -20,7 +20,8 @@ use model::predictor::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
 use pattern::Pattern;
 use predict::{
-    OutlineSource, PatternPredictor, PredictedPattern, RecognizedScan, prediction_to_pattern,
+    OutlineSource, PatternPredictor, PredictedPattern, RecognizedScan, no_pause,
+    prediction_to_pattern,
 };
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
@@ -88,7 +89,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let mut tallies: BTreeMap<String, Tally> = BTreeMap::new();
         for dir in &dirs {
             let item = read_item(dir, &config)?;
-            let recognized = block_on(predictor.recognize(&item.cloud))?;
+            let recognized = block_on(predictor.recognize(&item.cloud, no_pause))?;
             let prompts = [
                 ("text", Prompt::text(&to_array(&item.presence))),
                 ("sketch", sketch_prompt(&item)),
@@ -255,7 +256,7 @@ fn personalize(
         let count = scans.len().min(10);
         for (index, item) in scans.iter().take(count).enumerate() {
             let target = &targets[index % targets.len()];
-            let recognized = block_on(predictor.recognize(&item.cloud))?;
+            let recognized = block_on(predictor.recognize(&item.cloud, no_pause))?;
             let predict = |prompt: &Prompt| -> Result<PredictedPattern> {
                 Ok(block_on(predictor.predict(&recognized.scan, prompt))?)
             };

@@ -12,7 +12,7 @@ use anyhow::{Context, Result, bail};
 use design::{Instruction, interpret};
 use futures_executor::block_on;
 use pattern::export::svg::{SvgOptions, to_svg};
-use predict::{OutlineSource, SAMPLING_SEED, instruction_prompt, scan_cloud};
+use predict::{OutlineSource, SAMPLING_SEED, instruction_prompt, no_pause, scan_cloud};
 use scan_import::read_scan;
 
 use super::eval::load_predictor;
@@ -55,7 +55,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
         OutlineSource::Learned
     };
     let predictor = load_predictor(&args.weights)?.with_outline_source(source);
-    let (scan, mut predicted) = block_on(predictor.predict_cloud(&scan_cloud(&mesh, args.seed)))?;
+    let (scan, mut predicted) =
+        block_on(predictor.predict_cloud(&scan_cloud(&mesh, args.seed), no_pause))?;
     if let Some(text) = &args.prompt {
         let understood = interpret(text);
         if !understood.unknown.is_empty() {
