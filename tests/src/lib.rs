@@ -12,6 +12,22 @@ pub use server::StaticServer;
 
 use std::path::PathBuf;
 
+/// Declares the flow `$flow` (an `async fn(ComputeMode)`) as two tests, one per compute mode.
+#[macro_export]
+macro_rules! in_both_modes {
+    ($flow:ident: $webgpu:ident, $cpu:ident) => {
+        #[tokio::test]
+        async fn $webgpu() {
+            $flow($crate::ComputeMode::WebGpu).await;
+        }
+
+        #[tokio::test]
+        async fn $cpu() {
+            $flow($crate::ComputeMode::Cpu).await;
+        }
+    };
+}
+
 /// The folder holding the app that `trunk build` produced (`PT_DIST` overrides it).
 pub fn dist_dir() -> PathBuf {
     let dist = std::env::var_os("PT_DIST")

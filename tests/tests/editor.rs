@@ -129,15 +129,11 @@ async fn a_prompt_changes_the_garment_and_undo_restores(mode: ComputeMode) {
     page.close().await;
 }
 
-#[tokio::test]
-async fn webgpu_a_prompt_makes_a_dress() {
-    a_prompt_changes_the_garment_and_undo_restores(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_a_prompt_makes_a_dress() {
-    a_prompt_changes_the_garment_and_undo_restores(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    a_prompt_changes_the_garment_and_undo_restores:
+    webgpu_a_prompt_makes_a_dress,
+    cpu_a_prompt_makes_a_dress
+);
 
 async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
@@ -234,45 +230,29 @@ async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: Comp
     page.close().await;
 }
 
-#[tokio::test]
-async fn webgpu_a_sample_gives_its_panels() {
-    a_sample_gives_its_panels(ComputeMode::WebGpu).await;
-}
+e2e::in_both_modes!(
+    a_sample_gives_its_panels:
+    webgpu_a_sample_gives_its_panels,
+    cpu_a_sample_gives_its_panels
+);
 
-#[tokio::test]
-async fn cpu_a_sample_gives_its_panels() {
-    a_sample_gives_its_panels(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    toggling_the_sleeves_off_removes_them_and_undo_restores:
+    webgpu_toggling_the_sleeves_off_removes_them_and_undo_restores,
+    cpu_toggling_the_sleeves_off_removes_them_and_undo_restores
+);
 
-#[tokio::test]
-async fn webgpu_toggling_the_sleeves_off_removes_them_and_undo_restores() {
-    toggling_the_sleeves_off_removes_them_and_undo_restores(ComputeMode::WebGpu).await;
-}
+e2e::in_both_modes!(
+    a_prompt_preview_names_unknown_words_before_it_applies:
+    webgpu_a_prompt_preview_names_unknown_words,
+    cpu_a_prompt_preview_names_unknown_words
+);
 
-#[tokio::test]
-async fn cpu_toggling_the_sleeves_off_removes_them_and_undo_restores() {
-    toggling_the_sleeves_off_removes_them_and_undo_restores(ComputeMode::Cpu).await;
-}
-
-#[tokio::test]
-async fn webgpu_a_prompt_preview_names_unknown_words() {
-    a_prompt_preview_names_unknown_words_before_it_applies(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_a_prompt_preview_names_unknown_words() {
-    a_prompt_preview_names_unknown_words_before_it_applies(ComputeMode::Cpu).await;
-}
-
-#[tokio::test]
-async fn webgpu_each_broken_scan_gives_its_message() {
-    each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_each_broken_scan_gives_its_message() {
-    each_broken_scan_gives_its_message_and_the_page_stays_usable(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    each_broken_scan_gives_its_message_and_the_page_stays_usable:
+    webgpu_each_broken_scan_gives_its_message,
+    cpu_each_broken_scan_gives_its_message
+);
 
 async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
@@ -330,12 +310,8 @@ async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
     page.close().await;
 }
 
-#[tokio::test]
-async fn webgpu_a_sketch_prompts_its_slot() {
-    a_sketch_reshapes_its_panel_and_undo_takes_it_back(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_a_sketch_prompts_its_slot() {
-    a_sketch_reshapes_its_panel_and_undo_takes_it_back(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    a_sketch_reshapes_its_panel_and_undo_takes_it_back:
+    webgpu_a_sketch_prompts_its_slot,
+    cpu_a_sketch_prompts_its_slot
+);

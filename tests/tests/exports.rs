@@ -94,12 +94,8 @@ async fn every_export_reads_back(mode: ComputeMode) {
     page.close().await;
 }
 
-#[tokio::test]
-async fn webgpu_every_export_reads_back() {
-    every_export_reads_back(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_every_export_reads_back() {
-    every_export_reads_back(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    every_export_reads_back:
+    webgpu_every_export_reads_back,
+    cpu_every_export_reads_back
+);

@@ -107,12 +107,8 @@ async fn every_request_stays_on_the_app(mode: ComputeMode) {
     page.close().await;
 }
 
-#[tokio::test]
-async fn webgpu_every_request_stays_on_the_app() {
-    every_request_stays_on_the_app(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_every_request_stays_on_the_app() {
-    every_request_stays_on_the_app(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    every_request_stays_on_the_app:
+    webgpu_every_request_stays_on_the_app,
+    cpu_every_request_stays_on_the_app
+);

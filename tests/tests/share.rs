@@ -46,15 +46,11 @@ async fn a_copied_link_opens_in_a_fresh_browser(mode: ComputeMode) {
     second.close().await;
 }
 
-#[tokio::test]
-async fn webgpu_a_copied_link_opens_in_a_fresh_browser() {
-    a_copied_link_opens_in_a_fresh_browser(ComputeMode::WebGpu).await;
-}
-
-#[tokio::test]
-async fn cpu_a_copied_link_opens_in_a_fresh_browser() {
-    a_copied_link_opens_in_a_fresh_browser(ComputeMode::Cpu).await;
-}
+e2e::in_both_modes!(
+    a_copied_link_opens_in_a_fresh_browser:
+    webgpu_a_copied_link_opens_in_a_fresh_browser,
+    cpu_a_copied_link_opens_in_a_fresh_browser
+);
 
 /// A truncated link, one with an altered character and one of 300 KB, each with the error it
 /// must give.
