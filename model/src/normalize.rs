@@ -1,18 +1,28 @@
 //! Centring and scaling of a scan's point cloud into the network's unit frame, keeping the
 //! transform so that predictions map back to centimetres in the scan's own frame.
+//!
+//! The scale is the same for every scan, so the network sees each garment's real size: scaled by
+//! its own extent, a dress with sleeves and one without came out the same size, and the network
+//! had to guess the size back from the proportions, which failed on the garment types it had not
+//! seen.
 
 /// The similarity transform from scan coordinates (cm) to the unit frame: `(p - centre) / scale`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Normalization {
     /// The cloud's centroid in scan coordinates (cm).
     pub centre: [f32; 3],
-    /// The largest distance of a point from `centre` (cm); at least `f32::EPSILON`.
+    /// Centimetres per unit of the unit frame.
     pub scale: f32,
 }
 
+/// Centimetres per unit of the network's frame: about the mean distance of a garment's
+/// farthest point from its centroid in the training data (39 cm for trousers, 72 cm for a
+/// dress with sleeves).
+pub const FRAME_SCALE_CM: f32 = 60.0;
+
 impl Normalization {
     /// The transform that centres a flat `[x, y, z, x, y, z, ...]` cloud on its centroid and
-    /// scales it into the unit ball.
+    /// scales it by [`FRAME_SCALE_CM`].
     pub fn fit(points: &[f32]) -> Self {
         let count = (points.len() / 3).max(1) as f64;
         let mut sum = [0.0f64; 3];
@@ -21,14 +31,9 @@ impl Normalization {
                 sum[axis] += point[axis] as f64;
             }
         }
-        let centre = sum.map(|s| (s / count) as f32);
-        let radius = points
-            .chunks_exact(3)
-            .map(|p| squared_distance(p, &centre).sqrt())
-            .fold(0.0f32, f32::max);
         Self {
-            centre,
-            scale: radius.max(f32::EPSILON),
+            centre: sum.map(|s| (s / count) as f32),
+            scale: FRAME_SCALE_CM,
         }
     }
 
@@ -64,32 +69,26 @@ impl Normalization {
     }
 }
 
-fn squared_distance(point: &[f32], centre: &[f32; 3]) -> f32 {
-    (0..3)
-        .map(|axis| (point[axis] - centre[axis]).powi(2))
-        .sum()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn normalized_cloud_is_centred_in_the_unit_ball() {
+    fn normalized_cloud_is_centred_and_keeps_its_size() {
         let points = [
             10.0, 0.0, 0.0, 30.0, 0.0, 0.0, 20.0, 5.0, -5.0, 20.0, -5.0, 5.0,
         ];
         let normalization = Normalization::fit(&points);
         let unit = normalization.to_unit(&points);
-        let radius = unit
-            .chunks_exact(3)
-            .map(|p| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt())
-            .fold(0.0f32, f32::max);
-        assert!((radius - 1.0).abs() < 1e-6);
         for axis in 0..3 {
             let mean: f32 = unit.iter().skip(axis).step_by(3).sum::<f32>() / 4.0;
             assert!(mean.abs() < 1e-6);
         }
+        let doubled: Vec<f32> = points.iter().map(|v| 2.0 * v).collect();
+        let doubled_unit = Normalization::fit(&doubled).to_unit(&doubled);
+        let span = |cloud: &[f32]| cloud[3] - cloud[0];
+        assert!((span(&doubled_unit) - 2.0 * span(&unit)).abs() < 1e-6);
+        assert!((span(&unit) - 20.0 / FRAME_SCALE_CM).abs() < 1e-6);
     }
 
     #[test]
@@ -107,9 +106,8 @@ mod tests {
     }
 
     #[test]
-    fn a_single_point_has_a_positive_scale() {
+    fn a_single_point_maps_to_the_origin() {
         let normalization = Normalization::fit(&[1.0, 1.0, 1.0]);
-        assert!(normalization.scale > 0.0);
         assert_eq!(normalization.point_to_unit([1.0, 1.0, 1.0]), [0.0; 3]);
     }
 }
