@@ -39,6 +39,7 @@ use crate::SLOT_COUNT;
 use crate::batch::{ExampleOutline, TrainingExample};
 use crate::network::PersonalTailorConfig;
 use crate::normalize::Normalization;
+use crate::transplant::PointOrigins;
 
 /// The class slot written for a panel without one.
 pub const NO_SLOT: u8 = 255;
@@ -199,10 +200,15 @@ pub fn resample_points(points: &[f32], count: usize) -> Vec<f32> {
     }
     (0..count)
         .flat_map(|i| {
-            let k = if n >= count { i * n / count } else { i % n };
+            let k = resampled_index(i, n, count);
             [points[3 * k], points[3 * k + 1], points[3 * k + 2]]
         })
         .collect()
+}
+
+/// The index in `0..n` that [`resample_points`] takes as the `i`-th of `count`.
+fn resampled_index(i: usize, n: usize, count: usize) -> usize {
+    if n >= count { i * n / count } else { i % n }
 }
 
 /// The unit quaternion `[x, y, z, w]` (`w ≥ 0`) of XYZ Euler angles in degrees, R = Rz·Ry·Rx.
@@ -516,6 +522,29 @@ pub fn load_split(
         .iter()
         .map(|dir| load_example(dir, config))
         .collect()
+}
+
+/// The [`PointOrigins`] of the cloud that [`load_example`] takes from the item in `item_dir`
+/// for a network of `config`: its centre and each point's slot.
+pub fn load_point_origins(
+    item_dir: &Path,
+    config: &PersonalTailorConfig,
+) -> Result<PointOrigins, LoadError> {
+    let (bytes, path) = read(item_dir.join("points.bin"))?;
+    let points = decode_points(&bytes)
+        .ok_or_else(|| LoadError::Format(path, "not a version-1 PTPC point file".into()))?;
+    let n = points.slots.len();
+    let cloud = resample_points(&points.positions, config.points);
+    let slots = (0..config.points)
+        .map(|i| match n {
+            0 => NO_SLOT,
+            _ => points.slots[resampled_index(i, n, config.points)],
+        })
+        .collect();
+    Ok(PointOrigins {
+        centre: Normalization::fit(&cloud).centre,
+        slots,
+    })
 }
 
 /// Loads the dataset item in `item_dir` as a training example for a network of `config`; see

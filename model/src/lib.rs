@@ -32,6 +32,7 @@ pub mod text_projector;
 pub mod text_prompts;
 pub mod training;
 pub mod training_set;
+pub mod transplant;
 pub mod weights;
 
 /// The device type every tensor and module of this crate lives on.

@@ -1,7 +1,8 @@
 //! The training examples of a run held in memory, and the random batches drawn from them: each
 //! epoch is a seeded permutation, each example gets a fresh random subset of its cloud and a
-//! random prompt (see [`PromptMixing`]). Everything random derives from the run's seed and the
-//! step, so a resumed run draws the same batches as an uninterrupted one.
+//! random prompt (see [`PromptMixing`]), a share of them a part transplant first (see
+//! [`crate::transplant`]). Everything random derives from the run's seed and the step, so a
+//! resumed run draws the same batches as an uninterrupted one.
 
 use std::path::Path;
 
@@ -10,9 +11,10 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
 use crate::batch::{Batch, TrainingExample};
-use crate::dataset::{LoadError, load_split};
+use crate::dataset::{LoadError, load_example, load_point_origins, split_items};
 use crate::network::PersonalTailorConfig;
 use crate::prompt_mixing::PromptMixing;
+use crate::transplant::{PART_GROUPS, PointOrigins, put_on, take_off};
 
 /// Points kept per example in memory; each batch draws `config.points` of them.
 pub const STORED_POINTS: usize = 4096;
@@ -22,6 +24,10 @@ pub const STORED_POINTS: usize = 4096;
 pub struct TrainingSet {
     /// The examples, their clouds of [`STORED_POINTS`] points.
     pub examples: Vec<TrainingExample>,
+    /// Each example's point origins; transplants need them, so none are made without.
+    pub origins: Vec<PointOrigins>,
+    /// Share of training examples given a part transplant.
+    pub transplant_share: f32,
 }
 
 /// A uniform value in `[0, 1)` from 24 random bits.
@@ -37,9 +43,56 @@ impl TrainingSet {
         config: &PersonalTailorConfig,
     ) -> Result<Self, LoadError> {
         let stored = config.clone().with_points(STORED_POINTS);
+        let dirs = split_items(data_dir, name)?;
         Ok(Self {
-            examples: load_split(data_dir, name, &stored)?,
+            examples: dirs
+                .iter()
+                .map(|dir| load_example(dir, &stored))
+                .collect::<Result<_, _>>()?,
+            origins: dirs
+                .iter()
+                .map(|dir| load_point_origins(dir, &stored))
+                .collect::<Result<_, _>>()?,
+            transplant_share: 0.0,
         })
+    }
+
+    /// This set with `share` of its training examples given a part transplant.
+    pub fn with_transplant_share(self, share: f32) -> Self {
+        Self {
+            transplant_share: share,
+            ..self
+        }
+    }
+
+    /// Example `index` with a part group taken off or another example's put on, for a
+    /// `transplant_share` of draws; `None` for the others and where no transplant fits.
+    fn transplanted(&self, index: usize, rng: &mut ChaCha8Rng) -> Option<TrainingExample> {
+        let origins = self.origins.get(index)?;
+        if self.transplant_share <= 0.0 || uniform(rng) >= self.transplant_share {
+            return None;
+        }
+        let example = &self.examples[index];
+        let choices: Vec<(usize, bool)> = PART_GROUPS
+            .iter()
+            .enumerate()
+            .filter_map(|(g, group)| {
+                let puts_on = group.fits(example);
+                (puts_on || group.worn_by(example)).then_some((g, puts_on))
+            })
+            .collect();
+        let pick = |len: usize, rng: &mut ChaCha8Rng| (rng.next_u64() % len.max(1) as u64) as usize;
+        let &(g, puts_on) = choices.get(pick(choices.len(), rng))?;
+        let group = &PART_GROUPS[g];
+        if !puts_on {
+            return Some(take_off(example, origins, group).0);
+        }
+        let donors: Vec<usize> = (0..self.examples.len())
+            .filter(|&i| group.worn_by(&self.examples[i]))
+            .collect();
+        let &donor = donors.get(pick(donors.len(), rng))?;
+        let donor = (&self.examples[donor], self.origins.get(donor)?);
+        Some(put_on((example, origins), donor, group).0)
     }
 
     /// The example order of `epoch`.
@@ -80,8 +133,10 @@ impl TrainingSet {
             .batch_indices(seed, step, size)
             .into_iter()
             .map(|index| {
+                let transplanted = self.transplanted(index, &mut rng);
+                let source = transplanted.as_ref().unwrap_or(&self.examples[index]);
                 let mut random = || uniform(&mut rng);
-                let mut example = mixing.apply(&self.examples[index], &mut random);
+                let mut example = mixing.apply(source, &mut random);
                 example.points = random_subset(&example.points, config.points, &mut rng);
                 example
             })
@@ -115,7 +170,7 @@ impl TrainingSet {
 
 /// `count` points of the unit-frame cloud `points` chosen at random without repetition. They
 /// stay in the full cloud's frame, which the targets are in: a random half of a dense cloud
-/// spans almost the same box, so `Normalization::fit` at inference gives nearly that frame.
+/// has almost the same centroid, so `Normalization::fit` at inference gives nearly that frame.
 fn random_subset(points: &[f32], count: usize, rng: &mut ChaCha8Rng) -> Vec<f32> {
     let total = points.len() / 3;
     if total <= count {
@@ -142,6 +197,8 @@ mod tests {
         let config = PersonalTailorConfig::tiny();
         let set = TrainingSet {
             examples: synthetic_examples(&config, 10, 1),
+            origins: Vec::new(),
+            transplant_share: 0.0,
         };
         let mut seen: Vec<usize> = (0..5).flat_map(|s| set.batch_indices(9, s, 2)).collect();
         seen.sort();

@@ -7,8 +7,13 @@ use std::path::{Path, PathBuf};
 use burn::tensor::Device;
 use model::SLOT_COUNT;
 use model::batch::Batch;
-use model::dataset::{LoadError, load_example, load_split, split_items};
+use model::dataset::{
+    LoadError, decode_points, load_example, load_point_origins, load_split, resample_points,
+    split_items,
+};
 use model::network::PersonalTailorConfig;
+use model::normalize::{FRAME_SCALE_CM, Normalization};
+use model::transplant::{PART_GROUPS, take_off};
 
 fn item(garment: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -31,7 +36,23 @@ fn a_tee_loads_with_the_configured_shapes() {
         .chunks_exact(3)
         .map(|p| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt())
         .fold(0.0f32, f32::max);
-    assert!((radius - 1.0).abs() < 1e-5, "{radius}");
+    let bytes = std::fs::read(item("tee").join("points.bin")).unwrap();
+    let cloud = resample_points(&decode_points(&bytes).unwrap().positions, config.points);
+    let centre = Normalization::fit(&cloud).centre;
+    let radius_cm = cloud
+        .chunks_exact(3)
+        .map(|p| {
+            (0..3)
+                .map(|a| (p[a] - centre[a]).powi(2))
+                .sum::<f32>()
+                .sqrt()
+        })
+        .fold(0.0f32, f32::max);
+    assert!(radius_cm > 30.0, "a tee spans more than {radius_cm} cm");
+    assert!(
+        (radius - radius_cm / FRAME_SCALE_CM).abs() < 1e-5,
+        "{radius}"
+    );
     // meta.json: panels back, front, lbsleeve, lfsleeve, rbsleeve, rfsleeve; slots 2 0 4 3 6 5.
     assert_eq!(present(&example.presence), vec![0, 2, 3, 4, 5, 6]);
     assert_eq!(example.active, example.presence);
@@ -159,9 +180,9 @@ fn translations_are_the_bounding_box_centres_in_3d() {
     for (garment, slot, centre) in expected {
         let example = load_example(&item(garment), &config).unwrap();
         let bytes = std::fs::read(item(garment).join("points.bin")).unwrap();
-        let points = model::dataset::decode_points(&bytes).unwrap();
-        let cloud = model::dataset::resample_points(&points.positions, config.points);
-        let normalization = model::normalize::Normalization::fit(&cloud);
+        let points = decode_points(&bytes).unwrap();
+        let cloud = resample_points(&points.positions, config.points);
+        let normalization = Normalization::fit(&cloud);
         let t = &example.translations[slot * 3..slot * 3 + 3];
         let back = normalization.point_to_scan([t[0], t[1], t[2]]);
         for axis in 0..3 {
@@ -182,4 +203,51 @@ fn splits_list_their_items() {
     assert_eq!(seen.len(), 1);
     assert_eq!(present(&seen[0].presence), vec![9, 10]);
     assert!(matches!(split_items(&root, "nope"), Err(LoadError::Io(..))));
+}
+
+#[test]
+fn a_real_tee_without_its_sleeves_keeps_its_bodice_where_it_was() {
+    let config = PersonalTailorConfig::tiny().with_max_edges(14);
+    let tee = load_example(&item("tee"), &config).unwrap();
+    let origins = load_point_origins(&item("tee"), &config).unwrap();
+    assert_eq!(origins.slots.len(), config.points);
+    let sleeves = &PART_GROUPS[0];
+    let sleeve_points = origins
+        .slots
+        .iter()
+        .filter(|&&s| sleeves.slots.contains(&(s as usize)))
+        .count();
+    assert!(
+        sleeve_points > config.points / 10,
+        "{sleeve_points} sleeve points"
+    );
+    let (bare, bare_origins) = take_off(&tee, &origins, sleeves);
+    assert_eq!(present(&bare.presence), vec![0, 2]);
+    assert_eq!(bare.points.len(), (config.points - sleeve_points) * 3);
+    assert!(
+        bare_origins.centre[1] < origins.centre[1],
+        "the sleeves sit above the centroid"
+    );
+    for slot in [0, 2] {
+        for axis in 0..3 {
+            let before = tee.translations[slot * 3 + axis] * FRAME_SCALE_CM + origins.centre[axis];
+            let after =
+                bare.translations[slot * 3 + axis] * FRAME_SCALE_CM + bare_origins.centre[axis];
+            assert!(
+                (before - after).abs() < 1e-3,
+                "slot {slot}: {before} vs {after}"
+            );
+        }
+    }
+    let outline = bare.outline.as_ref().unwrap();
+    let per_slot = outline.edge_mask.len() / SLOT_COUNT;
+    let tee_stitches = tee.outline.as_ref().unwrap().stitches.len();
+    assert!(outline.stitches.len() < tee_stitches);
+    assert!(!outline.stitches.is_empty(), "the side seams stay");
+    assert!(
+        outline
+            .stitches
+            .iter()
+            .all(|&(a, b)| [a, b].iter().all(|e| [0, 2].contains(&(e / per_slot))))
+    );
 }

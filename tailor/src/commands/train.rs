@@ -68,6 +68,10 @@ pub struct Args {
     /// the scan has (the rest obey an instruction).
     #[arg(long, default_value_t = 0.3)]
     auto_share: f32,
+    /// Share of training examples given a part transplant first: sleeves, hood or waistband
+    /// taken off, or put on from another garment (see `model::transplant`).
+    #[arg(long, default_value_t = 0.0)]
+    transplant_share: f32,
     /// Write f32 weights instead of f16.
     #[arg(long)]
     full_precision: bool,
@@ -125,7 +129,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let device = Device::flex().autodiff();
     device.seed(args.seed);
     let load_start = Instant::now();
-    let train = TrainingSet::load(&args.data, "train", &config)?;
+    let train = TrainingSet::load(&args.data, "train", &config)?
+        .with_transplant_share(args.transplant_share);
     let valid = TrainingSet::load(&args.data, "valid", &config)?;
     if train.examples.is_empty() {
         bail!("the train split of {} is empty", args.data.display());
@@ -383,6 +388,7 @@ fn finish(
             "baseline": args.baseline,
             "init": args.init,
             "auto_share": args.auto_share,
+            "transplant_share": args.transplant_share,
             "training_seconds": state.seconds,
             "seconds_per_step": state.seconds / state.step.max(1) as f64,
             "weights_bytes": weights.len(),
