@@ -3,8 +3,9 @@
 //! For the seen and unseen test splits: Panel L2, #Panels, #Edges, Rot L2, Transl L2 and stitch
 //! precision and recall, with each garment's own panels prompted by text and by sketches of
 //! their outlines, outlines from the masks and from the learned head; with every slot prompted
-//! ("no instruction", the network alone deciding the panels); and the personalization Panel IoU
-//! of the paper's 6 transfer cases before and after the prompt.
+//! ("no instruction", the network alone deciding the panels); text prompts with learned outlines
+//! per garment type too; and the personalization Panel IoU of the paper's 6 transfer cases before
+//! and after the prompt.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -52,6 +53,10 @@ pub struct Args {
     /// confident of, instead of the voted slot set asked for as an instruction.
     #[arg(long)]
     baseline: bool,
+    /// Tally text prompts with learned outlines per garment type and slot too, as
+    /// `text/learned:<type>/<slot>` (the panel figures only: no stitches, #Panels meaningless).
+    #[arg(long)]
+    by_slot: bool,
 }
 
 /// One test garment read from the dataset.
@@ -73,6 +78,10 @@ const TRANSFERS: [(&str, &str); 6] = [
     ("jacket", "jacket_sleeveless"),
     ("jacket_sleeveless", "jacket"),
 ];
+
+/// The prompt and outline source also tallied per garment type, as `text/learned:<type>`, and
+/// with `--by-slot` per type and slot.
+const BY_TYPE_KEY: &str = "text/learned";
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
@@ -102,10 +111,33 @@ pub fn run(args: Args) -> Result<ExitCode> {
                     ("learned", OutlineSource::Learned),
                 ] {
                     let pattern = prediction_to_pattern(prediction.clone(), prompt, source);
-                    tallies
-                        .entry(format!("{name}/{source_name}"))
-                        .or_default()
-                        .add(&pattern, source, &item.truth, &item.stitches);
+                    let key = format!("{name}/{source_name}");
+                    if key == BY_TYPE_KEY {
+                        let mut tally =
+                            |name: String, truth: &[TruthPanel], stitches: &[(usize, usize)]| {
+                                tallies
+                                    .entry(format!("{key}:{name}"))
+                                    .or_default()
+                                    .add(&pattern, source, truth, stitches);
+                            };
+                        tally(item.garment_type.clone(), &item.truth, &item.stitches[..]);
+                        if args.by_slot {
+                            for t in &item.truth {
+                                let slot = pattern::classes::CLASS_SLOTS[t.slot].0;
+                                tally(
+                                    format!("{}/{slot}", item.garment_type),
+                                    std::slice::from_ref(t),
+                                    &[],
+                                );
+                            }
+                        }
+                    }
+                    tallies.entry(key).or_default().add(
+                        &pattern,
+                        source,
+                        &item.truth,
+                        &item.stitches,
+                    );
                 }
             }
             items_by_type
@@ -287,7 +319,7 @@ fn personalize(
 fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
     println!("\n{split}");
     println!(
-        "{:28} {:>6} {:>9} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7}",
+        "{:38} {:>6} {:>9} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7}",
         "prompt/outline",
         "n",
         "PanelL2",
@@ -302,7 +334,7 @@ fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
     for (key, s) in summaries {
         let f = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
         println!(
-            "{key:28} {:>6} {:>9.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}%",
+            "{key:38} {:>6} {:>9.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}%",
             s["patterns"],
             f("panel_l2_cm"),
             f("panels_pct"),
