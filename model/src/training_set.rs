@@ -24,7 +24,8 @@ pub const STORED_POINTS: usize = 4096;
 pub struct TrainingSet {
     /// The examples, their clouds of [`STORED_POINTS`] points.
     pub examples: Vec<TrainingExample>,
-    /// Each example's point origins; transplants need them, so none are made without.
+    /// Each example's point origins; transplants need them, so none are made unless every
+    /// example has its own.
     pub origins: Vec<PointOrigins>,
     /// Share of training examples given a part transplant.
     pub transplant_share: f32,
@@ -57,6 +58,13 @@ impl TrainingSet {
         })
     }
 
+    /// This set and `other`'s examples together.
+    pub fn pooled_with(mut self, other: TrainingSet) -> Self {
+        self.examples.extend(other.examples);
+        self.origins.extend(other.origins);
+        self
+    }
+
     /// This set with `share` of its training examples given a part transplant.
     pub fn with_transplant_share(self, share: f32) -> Self {
         Self {
@@ -69,7 +77,10 @@ impl TrainingSet {
     /// `transplant_share` of draws; `None` for the others and where no transplant fits.
     fn transplanted(&self, index: usize, rng: &mut ChaCha8Rng) -> Option<TrainingExample> {
         let origins = self.origins.get(index)?;
-        if self.transplant_share <= 0.0 || uniform(rng) >= self.transplant_share {
+        if self.origins.len() != self.examples.len()
+            || self.transplant_share <= 0.0
+            || uniform(rng) >= self.transplant_share
+        {
             return None;
         }
         let example = &self.examples[index];

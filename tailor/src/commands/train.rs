@@ -1,4 +1,5 @@
-//! `tailor train --data DIR --out WEIGHTS`: trains the network on a `tailor datagen` dataset.
+//! `tailor train --data DIR [DIR ...] --out WEIGHTS`: trains the network on `tailor datagen`
+//! datasets.
 //!
 //! Autodiff on flex (the CPU), seeded; a progress bar; a checkpoint (f32 weights and the run's
 //! state) every `--checkpoint-every` steps and when `--minutes` runs out, from which the same
@@ -27,9 +28,10 @@ use crate::loss_plot::write_loss_svg;
 /// Arguments of `tailor train`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The dataset folder (from `tailor datagen`).
-    #[arg(long)]
-    data: PathBuf,
+    /// The dataset folders (from `tailor datagen`): their train splits are pooled; the first's
+    /// valid split gives the validation losses.
+    #[arg(long, num_args = 1.., required = true)]
+    data: Vec<PathBuf>,
     /// Where the trained weights go (burnpack).
     #[arg(long)]
     out: PathBuf,
@@ -129,11 +131,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let device = Device::flex().autodiff();
     device.seed(args.seed);
     let load_start = Instant::now();
-    let train = TrainingSet::load(&args.data, "train", &config)?
-        .with_transplant_share(args.transplant_share);
-    let valid = TrainingSet::load(&args.data, "valid", &config)?;
+    let mut train = TrainingSet::load(&args.data[0], "train", &config)?;
+    for more in &args.data[1..] {
+        train = train.pooled_with(TrainingSet::load(more, "train", &config)?);
+    }
+    let train = train.with_transplant_share(args.transplant_share);
+    let valid = TrainingSet::load(&args.data[0], "valid", &config)?;
     if train.examples.is_empty() {
-        bail!("the train split of {} is empty", args.data.display());
+        bail!("the train split of {} is empty", args.data[0].display());
     }
     eprintln!(
         "loaded {} training and {} validation examples in {:.1} s",
