@@ -53,6 +53,10 @@ pub struct Args {
     /// Steps between checkpoints (and validation losses).
     #[arg(long, default_value_t = 200)]
     checkpoint_every: usize,
+    /// End at this step of the `--steps` schedule, writing the weights as at the end: the run
+    /// cut short, reproducibly.
+    #[arg(long)]
+    until: Option<usize>,
     /// Stop (with a checkpoint) after this many minutes; run the command again to resume.
     #[arg(long)]
     minutes: Option<f64>,
@@ -164,7 +168,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let started = Instant::now();
     let seconds_before = state.seconds;
     let mut window: Vec<LossReport> = Vec::new();
-    while state.step < args.steps {
+    let end = args.until.map_or(args.steps, |until| until.min(args.steps));
+    while state.step < end {
         let lr = learning_rate(&args, state.step, resumed_at);
         let batch = train.batch(args.seed, state.step, args.batch, &mixing, &config, &device);
         let training = TrainingConfig::new()
@@ -187,7 +192,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let out_of_time = args
             .minutes
             .is_some_and(|m| started.elapsed().as_secs_f64() > m * 60.0);
-        if state.step % args.checkpoint_every == 0 || state.step == args.steps || out_of_time {
+        if state.step % args.checkpoint_every == 0 || state.step == end || out_of_time {
             let valid_report = validate(
                 &model,
                 &valid,
@@ -212,7 +217,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 state.seconds / state.step.max(1) as f64
             ));
         }
-        if out_of_time && state.step < args.steps {
+        if out_of_time && state.step < end {
             bar.finish_and_clear();
             eprintln!(
                 "stopped at step {} of {} after {:.1} min; run the same command to resume",
