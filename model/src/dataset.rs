@@ -524,15 +524,20 @@ pub fn load_split(
         .collect()
 }
 
+/// The decoded `points.bin` of the item in `item_dir`.
+fn read_points(item_dir: &Path) -> Result<PointsFile, LoadError> {
+    let (bytes, path) = read(item_dir.join("points.bin"))?;
+    decode_points(&bytes)
+        .ok_or_else(|| LoadError::Format(path, "not a version-1 PTPC point file".into()))
+}
+
 /// The [`PointOrigins`] of the cloud that [`load_example`] takes from the item in `item_dir`
 /// for a network of `config`: its centre and each point's slot.
 pub fn load_point_origins(
     item_dir: &Path,
     config: &PersonalTailorConfig,
 ) -> Result<PointOrigins, LoadError> {
-    let (bytes, path) = read(item_dir.join("points.bin"))?;
-    let points = decode_points(&bytes)
-        .ok_or_else(|| LoadError::Format(path, "not a version-1 PTPC point file".into()))?;
+    let points = read_points(item_dir)?;
     let n = points.slots.len();
     let cloud = resample_points(&points.positions, config.points);
     let slots = (0..config.points)
@@ -553,9 +558,7 @@ pub fn load_example(
     item_dir: &Path,
     config: &PersonalTailorConfig,
 ) -> Result<TrainingExample, LoadError> {
-    let (bytes, path) = read(item_dir.join("points.bin"))?;
-    let points = decode_points(&bytes)
-        .ok_or_else(|| LoadError::Format(path, "not a version-1 PTPC point file".into()))?;
+    let points = read_points(item_dir)?;
     let (bytes, path) = read(item_dir.join("masks.bin"))?;
     let masks = decode_masks(&bytes)
         .ok_or_else(|| LoadError::Format(path, "not a valid version-1 PTMK mask file".into()))?;
