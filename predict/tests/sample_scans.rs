@@ -94,9 +94,12 @@ fn no_sleeves_removes_the_sleeves_and_keeps_the_rest() {
 }
 
 #[test]
-fn the_tee_and_the_jacket_keep_their_panel_counts_whatever_the_sampling() {
-    // They differ by the jacket's split front (slot 1), the choice a single view wavers on.
+fn the_tee_and_the_jacket_keep_their_panels_whatever_the_sampling() {
+    // They differ by the jacket's split front (slot 1), the choice a single view wavers on. A
+    // panel of the wrong kind is about 20 cm off: a tee's front once came out as a jacket's half
+    // front at half the seeds (21 cm Panel L2), where a right one is 1-5 cm off.
     let predictor = predictor();
+    let mut far_off = Vec::new();
     for sample in ["tee", "jacket"] {
         let want = truth(sample).panels.len();
         for seed in 0..6 {
@@ -108,6 +111,83 @@ fn the_tee_and_the_jacket_keep_their_panel_counts_whatever_the_sampling() {
                 "{sample} sampled with seed {seed}: {:?}",
                 predicted.panel_slots
             );
+            far_off.extend(
+                panel_errors(sample, &predicted)
+                    .iter()
+                    .filter(|e| e.1 > 12.0)
+                    .map(|e| (sample, seed, e.0, e.1)),
+            );
         }
+    }
+    assert!(
+        far_off.is_empty(),
+        "(sample, seed, slot, Panel L2): {far_off:?}"
+    );
+}
+
+/// Each panel of `sample`'s ground truth that `predicted` has: its slot, Panel L2 (cm) and
+/// whether its edge count is right. The truth's loops are normalized as the dataset's are.
+fn panel_errors(sample: &str, predicted: &PredictedPattern) -> Vec<(usize, f64, bool)> {
+    let mut truth = truth(sample);
+    pattern::normalize::normalize_edge_loops(&mut truth);
+    truth
+        .panels
+        .iter()
+        .filter_map(|(name, panel)| {
+            let slot = pattern::classes::class_slot(sample, name)?;
+            let (predicted_name, _) = predicted.panel_slots.iter().find(|(_, s)| *s == slot)?;
+            let guess = &predicted.pattern.panels[predicted_name];
+            let l2 = pattern::metrics::panel_l2(guess, panel);
+            Some((slot, l2, guess.edges.len() == panel.edges.len()))
+        })
+        .collect()
+}
+
+#[test]
+fn seen_samples_get_their_panel_shapes() {
+    // On the test split the seen types average 1.0-3.6 cm Panel L2 per type with 99.7% of the
+    // edge counts right; one sample at one sampling may do worse, but not by much.
+    let predictor = predictor();
+    let mut means = Vec::new();
+    for sample in pattern::templates::SEEN_TYPES {
+        let (_, predicted) =
+            block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
+        let errors = panel_errors(sample, &predicted);
+        let mean = errors.iter().map(|e| e.1).sum::<f64>() / errors.len().max(1) as f64;
+        let wrong_edges: Vec<usize> = errors.iter().filter(|e| !e.2).map(|e| e.0).collect();
+        assert!(
+            wrong_edges.is_empty(),
+            "{sample}: slots {wrong_edges:?} have the wrong edge count"
+        );
+        means.push((sample, mean));
+    }
+    let overall = means.iter().map(|m| m.1).sum::<f64>() / means.len() as f64;
+    assert!(overall < 4.0, "mean Panel L2 {overall:.2} cm: {means:?}");
+    assert!(means.iter().all(|m| m.1 < 7.0), "{means:?}");
+}
+
+#[test]
+fn the_unseen_dress_and_jumpsuit_samples_get_their_panels_without_instruction() {
+    // A dress or jumpsuit with sleeves is no seen type: sleeves only came with tees and jackets.
+    let predictor = predictor();
+    for sample in ["dress", "jumpsuit"] {
+        let (_, predicted) =
+            block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
+        assert_valid(&predicted, sample);
+        let mut want: Vec<usize> = truth(sample)
+            .panels
+            .keys()
+            .filter_map(|name| pattern::classes::class_slot(sample, name))
+            .collect();
+        want.sort_unstable();
+        let mut got = slots(&predicted);
+        got.sort_unstable();
+        assert_eq!(got, want, "{sample}");
+        let errors = panel_errors(sample, &predicted);
+        let mean = errors.iter().map(|e| e.1).sum::<f64>() / errors.len() as f64;
+        assert!(
+            mean < 6.0,
+            "{sample}: mean Panel L2 {mean:.2} cm: {errors:?}"
+        );
     }
 }
