@@ -36,6 +36,19 @@ pub struct TrainingExample {
     pub outline: Option<ExampleOutline>,
 }
 
+impl TrainingExample {
+    /// The target mask values of `slot`, when its panel is present.
+    pub fn slot_mask(&self, slot: usize) -> Option<&[f32]> {
+        if !self.presence.get(slot).copied().unwrap_or(false) {
+            return None;
+        }
+        let present = self.presence.iter().filter(|&&p| p).count();
+        let per_mask = self.masks.len() / present;
+        let index = self.presence[..slot].iter().filter(|&&p| p).count();
+        self.masks.get(index * per_mask..(index + 1) * per_mask)
+    }
+}
+
 /// The target edge loops and stitches of one example.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ExampleOutline {

@@ -133,13 +133,11 @@ fn prompted(
     active: &[bool],
     sketches: Option<Vec<f32>>,
 ) -> TrainingExample {
-    let present = example.presence.iter().filter(|&&p| p).count();
-    let per_mask = example.masks.len() / present.max(1);
     let masks = (0..SLOT_COUNT)
-        .filter(|&s| example.presence[s])
-        .zip(example.masks.chunks_exact(per_mask.max(1)))
-        .filter(|(slot, _)| keep[*slot])
-        .flat_map(|(_, mask)| mask.iter().copied())
+        .filter(|&s| keep[s])
+        .filter_map(|s| example.slot_mask(s))
+        .flatten()
+        .copied()
         .collect();
     let presence: Vec<bool> = (0..SLOT_COUNT)
         .map(|s| example.presence[s] && keep[s])

@@ -145,7 +145,7 @@ fn combine(parts: &[Part]) -> (TrainingExample, PointOrigins) {
         rotations[slot * 4 + 3] = 1.0;
         let Some(p) = owner[slot] else { continue };
         let (example, from) = (parts[p].example, parts[p].origins.centre);
-        masks.extend_from_slice(slot_mask(example, slot));
+        masks.extend_from_slice(example.slot_mask(slot).unwrap_or_default());
         rotations[slot * 4..slot * 4 + 4]
             .copy_from_slice(&example.rotations[slot * 4..slot * 4 + 4]);
         for a in 0..3 {
@@ -165,14 +165,6 @@ fn combine(parts: &[Part]) -> (TrainingExample, PointOrigins) {
         outline: combined_outline(parts, &owner),
     };
     (example, PointOrigins { centre, slots })
-}
-
-/// The mask values of present `slot` of `example`.
-fn slot_mask(example: &TrainingExample, slot: usize) -> &[f32] {
-    let present = example.presence.iter().filter(|&&p| p).count().max(1);
-    let per_mask = example.masks.len() / present;
-    let index = example.presence[..slot].iter().filter(|&&p| p).count();
-    &example.masks[index * per_mask..(index + 1) * per_mask]
 }
 
 /// The outlines of the slots each part gives and the stitches between them; `None` unless
