@@ -89,7 +89,7 @@ impl TrainingSet {
             .enumerate()
             .filter_map(|(g, group)| {
                 let puts_on = group.fits(example);
-                (puts_on || group.worn_by(example)).then_some((g, puts_on))
+                (puts_on || group.removable_from(example)).then_some((g, puts_on))
             })
             .collect();
         let pick = |len: usize, rng: &mut ChaCha8Rng| (rng.next_u64() % len.max(1) as u64) as usize;

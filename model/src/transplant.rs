@@ -1,6 +1,7 @@
 //! Part transplants: a training garment with one of its part groups (the sleeves, the hood, the
-//! waistband) taken off, or with another garment's put on. The seen garment types never pair
-//! some groups (sleeves with a skirt, a hood with a tee), and a network that never met those
+//! waistband, the whole top) taken off, or with another garment's put on. The seen garment types
+//! never pair some groups (sleeves with a skirt, a hood with a tee, a fitted waistband dress top
+//! with trousers), and a network that never met those
 //! combinations predicts the panels of the seen type they most resemble (a dress with sleeves
 //! came out with a flared tee front); transplants show it the combinations, built from the
 //! seen garments' own panels, points and targets.
@@ -35,8 +36,11 @@ pub struct PartGroup {
 /// The bodice slots: top_front, top_front_left, top_back.
 const BODICES: &[usize] = &[0, 1, 2];
 
+/// The lower-body slots: the skirts' and the trousers' panels, not the waistband.
+const LOWER_BODY: &[usize] = &[9, 10, 11, 12, 13, 14, 15, 16, 19, 20, 21, 22];
+
 /// The part groups transplanted.
-pub const PART_GROUPS: [PartGroup; 3] = [
+pub const PART_GROUPS: [PartGroup; 4] = [
     PartGroup {
         name: "sleeves",
         slots: &[3, 4, 5, 6],
@@ -50,7 +54,12 @@ pub const PART_GROUPS: [PartGroup; 3] = [
     PartGroup {
         name: "waistband",
         slots: &[17, 18],
-        hosts: &[9, 10, 11, 12, 13, 14, 15, 16, 19, 20, 21, 22],
+        hosts: LOWER_BODY,
+    },
+    PartGroup {
+        name: "top",
+        slots: &[0, 1, 2, 3, 4, 5, 6, 7, 8],
+        hosts: LOWER_BODY,
     },
 ];
 
@@ -62,7 +71,17 @@ impl PartGroup {
 
     /// Whether `example` lacks the group and has a slot that can wear it.
     pub fn fits(&self, example: &TrainingExample) -> bool {
-        !self.worn_by(example) && self.hosts.iter().any(|&s| example.presence[s])
+        !self.worn_by(example) && self.has_host(example)
+    }
+
+    /// Whether `example` wears the group and keeps a slot that wore it once it is taken off
+    /// (a tee can lose its sleeves, but not its whole top).
+    pub fn removable_from(&self, example: &TrainingExample) -> bool {
+        self.worn_by(example) && self.has_host(example)
+    }
+
+    fn has_host(&self, example: &TrainingExample) -> bool {
+        self.hosts.iter().any(|&s| example.presence[s])
     }
 
     fn holds(&self, slot: usize) -> bool {
@@ -220,6 +239,7 @@ mod tests {
     use crate::synthetic::synthetic_examples;
 
     const SLEEVES: PartGroup = PART_GROUPS[0];
+    const TOP: PartGroup = PART_GROUPS[3];
 
     /// A tee-like example (bodices and sleeves) and a dress-like one (bodices and a skirt), their
     /// points labelled by slot in turn and set apart so that parts can be told by position.
@@ -329,6 +349,28 @@ mod tests {
         assert!(
             stitches.contains(&(per_slot * 9 + 1, 1)),
             "the skirt keeps its seam"
+        );
+    }
+
+    #[test]
+    fn a_top_moves_whole_from_a_garment_with_a_lower_body_to_one_without() {
+        let [(tee, tee_origins), (dress, dress_origins)] = tee_and_dress();
+        assert!(TOP.worn_by(&tee) && !TOP.removable_from(&tee) && !TOP.fits(&tee));
+        assert!(TOP.removable_from(&dress));
+        let (skirt, skirt_origins) = take_off(&dress, &dress_origins, &TOP);
+        let slots_of = |e: &TrainingExample| -> Vec<usize> {
+            (0..SLOT_COUNT).filter(|&s| e.presence[s]).collect()
+        };
+        assert_eq!(slots_of(&skirt), [9, 10]);
+        assert!(TOP.fits(&skirt) && !TOP.removable_from(&skirt));
+        let (outfit, origins) = put_on((&skirt, &skirt_origins), (&tee, &tee_origins), &TOP);
+        assert_eq!(slots_of(&outfit), [0, 2, 3, 4, 5, 6, 9, 10]);
+        assert_eq!(origins.slots.len() * 3, outfit.points.len());
+        let stitches = &outfit.outline.as_ref().unwrap().stitches;
+        let per_slot = outfit.outline.as_ref().unwrap().edge_mask.len() / SLOT_COUNT;
+        assert!(
+            stitches.contains(&(3 * per_slot, 0)),
+            "the tee's sleeve seam comes along"
         );
     }
 }

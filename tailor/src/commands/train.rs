@@ -74,8 +74,8 @@ pub struct Args {
     /// the scan has (the rest obey an instruction).
     #[arg(long, default_value_t = 0.3)]
     auto_share: f32,
-    /// Share of training examples given a part transplant first: sleeves, hood or waistband
-    /// taken off, or put on from another garment (see `model::transplant`).
+    /// Share of training examples given a part transplant first: sleeves, hood, waistband or
+    /// the whole top taken off, or put on from another garment (see `model::transplant`).
     #[arg(long, default_value_t = 0.0)]
     transplant_share: f32,
     /// Write f32 weights instead of f16.
