@@ -1,10 +1,14 @@
-//! Part transplants: a training garment with one of its part groups (the sleeves, the hood, the
+//! Part transplants: a training garment with one of its part groups (the sleeves, the
 //! waistband, the whole top) taken off, or with another garment's put on. The seen garment types
-//! never pair some groups (sleeves with a skirt, a hood with a tee, a fitted waistband dress top
-//! with trousers), and a network that never met those
-//! combinations predicts the panels of the seen type they most resemble (a dress with sleeves
-//! came out with a flared tee front); transplants show it the combinations, built from the
-//! seen garments' own panels, points and targets.
+//! never pair some groups (sleeves with a skirt, a fitted waistband dress top with trousers), and
+//! a network that never met those combinations predicts the panels of the seen type they most
+//! resemble (a dress with sleeves came out with a flared tee front); transplants show it the
+//! combinations, built from the seen garments' own panels, points and targets.
+//!
+//! A group moves only with the panels whose cut depends on it. The hood does not move alone: a
+//! hooded back has a neckline of 9 edges where a plain back has 8, so a hood taken off or put on
+//! by itself taught the network backs that contradict every real garment; it moves with its
+//! whole top.
 //!
 //! Every training garment is draped on the same body in the same pose, so parts of two garments
 //! put together in scan coordinates sit where they would be worn.
@@ -40,15 +44,10 @@ const BODICES: &[usize] = &[0, 1, 2];
 const LOWER_BODY: &[usize] = &[9, 10, 11, 12, 13, 14, 15, 16, 19, 20, 21, 22];
 
 /// The part groups transplanted.
-pub const PART_GROUPS: [PartGroup; 4] = [
+pub const PART_GROUPS: [PartGroup; 3] = [
     PartGroup {
         name: "sleeves",
         slots: &[3, 4, 5, 6],
-        hosts: BODICES,
-    },
-    PartGroup {
-        name: "hood",
-        slots: &[7, 8],
         hosts: BODICES,
     },
     PartGroup {
@@ -239,7 +238,7 @@ mod tests {
     use crate::synthetic::synthetic_examples;
 
     const SLEEVES: PartGroup = PART_GROUPS[0];
-    const TOP: PartGroup = PART_GROUPS[3];
+    const TOP: PartGroup = PART_GROUPS[2];
 
     /// A tee-like example (bodices and sleeves) and a dress-like one (bodices and a skirt), their
     /// points labelled by slot in turn and set apart so that parts can be told by position.
