@@ -150,8 +150,8 @@ fn panel_errors(sample: &str, predicted: &PredictedPattern) -> Vec<(usize, f64, 
 
 #[test]
 fn seen_samples_get_their_panel_shapes() {
-    // On the test split the seen types average 0.8-3.4 cm Panel L2 per type with 99.8% of the
-    // edge counts right; one sample at one sampling may do worse, but not by much.
+    // On the test split the seen types average 0.7-3.4 cm Panel L2 per type with 99.8-100% of
+    // the edge counts right; one sample at one sampling may do worse, but not by much.
     let predictor = predictor();
     let mut means = Vec::new();
     for sample in pattern::templates::SEEN_TYPES {
