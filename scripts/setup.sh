@@ -69,6 +69,15 @@ ensure_chromium() {
   fi
 }
 
+# Python's ezdxf, the second reader of the DXF-ASTM export in the tests.
+EZDXF_VERSION="1.4.5"
+ensure_ezdxf() {
+  if [ "$(python3 -c 'import ezdxf; print(ezdxf.__version__)' 2>/dev/null)" != "$EZDXF_VERSION" ]; then
+    say "installing ezdxf $EZDXF_VERSION"
+    python3 -m pip install --quiet --root-user-action=ignore "ezdxf==$EZDXF_VERSION"
+  fi
+}
+
 ensure_wasm_target
 ensure_wasm_bindgen
 ensure_trunk

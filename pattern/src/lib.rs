@@ -1,5 +1,6 @@
 //! Sewing patterns for PersonalTailor: the data model, the JSON format, template sampling,
-//! panel classes, geometry, panel masks, validation and exports (SVG, tiled PDF, DXF-AAMA).
+//! panel classes, geometry, panel masks, validation and exports (SVG, tiled PDF, DXF-AAMA and
+//! DXF-ASTM, PNG).
 //!
 //! Everything is in cm, in each panel's own 2D frame with y up. The crate knows nothing of
 //! the network or the browser and builds for native targets and wasm32.

@@ -26,16 +26,46 @@ pub fn usable_seam_allowance(cm: f64) -> f64 {
     }
 }
 
+/// How close (cm) a flattened point must be to a panel vertex to count as that corner.
+const CORNER_MATCH_CM: f64 = 1e-6;
+
+/// One point of a flattened outline, with what it is (the turn and curve points of DXF-ASTM).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OutlinePoint {
+    /// Where it is, in panel coordinates (cm).
+    pub at: Point,
+    /// Whether it comes from a panel corner (a turn point) rather than from inside a curve.
+    pub turn: bool,
+}
+
 /// The outline offset outwards by `width` cm, as a closed polygon in panel coordinates.
 pub fn seam_allowance_outline(panel: &Panel, width: f64) -> Vec<Point> {
+    seam_allowance_points(panel, width)
+        .into_iter()
+        .map(|p| p.at)
+        .collect()
+}
+
+/// [`seam_allowance_outline`] with each point marked as a turn point (made from a panel corner)
+/// or a curve point; `width` 0 gives the flattened sewing line, counter-clockwise.
+pub fn seam_allowance_points(panel: &Panel, width: f64) -> Vec<OutlinePoint> {
     let mut points = panel.flatten(FLATTEN_CM);
     points.dedup_by(|a, b| (*a - *b).hypot() < 1e-9);
     if panel.signed_area() < 0.0 {
         points.reverse();
     }
+    let turn = |p: Point| {
+        panel
+            .vertices
+            .iter()
+            .any(|v| (*v - p).hypot() < CORNER_MATCH_CM)
+    };
     let n = points.len();
     if n < 3 || width == 0.0 {
-        return points;
+        return points
+            .into_iter()
+            .map(|at| OutlinePoint { at, turn: turn(at) })
+            .collect();
     }
     let outward = |i: usize| {
         let d = (points[(i + 1) % n] - points[i]).normalize();
@@ -47,11 +77,21 @@ pub fn seam_allowance_outline(panel: &Panel, width: f64) -> Vec<Point> {
         let bisector = a + b;
         let cos_half = (bisector.hypot() / 2.0).max(1e-9);
         let mitre = bisector.normalize() * (width / cos_half);
+        let turn = turn(corner);
         if bisector.hypot() < 1e-9 || 1.0 / cos_half > MITRE_LIMIT {
-            out.push(corner + a * width);
-            out.push(corner + b * width);
+            out.push(OutlinePoint {
+                at: corner + a * width,
+                turn,
+            });
+            out.push(OutlinePoint {
+                at: corner + b * width,
+                turn,
+            });
         } else {
-            out.push(corner + mitre);
+            out.push(OutlinePoint {
+                at: corner + mitre,
+                turn,
+            });
         }
     }
     out
@@ -82,6 +122,27 @@ mod tests {
         let near = |q: Point| out.iter().any(|p| (*p - q).hypot() < 1e-9);
         assert!(near(Point::new(-1.0, -1.0)));
         assert!(near(Point::new(11.0, 11.0)));
+    }
+
+    #[test]
+    fn corners_are_turn_points_and_curve_insides_are_not() {
+        let mut p = Panel::polygon(vec![
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Point::new(10.0, 10.0),
+            Point::new(0.0, 10.0),
+        ]);
+        p.edges[2].curve = crate::curve::Curve::Arc {
+            radius: 6.0,
+            large_arc: false,
+            right: false,
+        };
+        for width in [0.0, 1.0] {
+            let points = seam_allowance_points(&p, width);
+            let turns = points.iter().filter(|q| q.turn).count();
+            assert_eq!(turns, 4, "width {width}: one turn point per corner");
+            assert!(points.len() > 8, "the arc adds curve points");
+        }
     }
 
     #[test]

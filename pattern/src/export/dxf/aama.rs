@@ -1,29 +1,17 @@
-//! DXF-AAMA export: an R12 ASCII subset with one BLOCK per piece (layer 1 cut line and piece
-//! name, 8 sewing line when there is a seam allowance, 7 grainline, 4 notches at the middle of
-//! stitched edges), inserted side by side. Units are mm, and the header says so.
+//! DXF-AAMA: an R12 ASCII subset with one BLOCK per piece (layer 1 cut line and piece name, 8
+//! sewing line when there is a seam allowance, 7 grainline, 4 notches at the middle of stitched
+//! edges), inserted side by side. Units are mm, and the header says so.
 
-use std::fmt::Write;
+use kurbo::{ParamCurve, Vec2};
 
-use kurbo::{ParamCurve, Point, Vec2};
-
-use super::layout::lay_out;
-use super::seam::{seam_allowance_outline, usable_seam_allowance};
+use super::block_names;
+use super::codes::DxfText;
+use crate::export::layout::lay_out;
+use crate::export::seam::{seam_allowance_outline, usable_seam_allowance};
 use crate::pattern::Pattern;
-
-/// Millimetres per cm.
-const MM_PER_CM: f64 = 10.0;
 
 /// Flattening tolerance (cm) of the sewing line.
 const FLATTEN_CM: f64 = 0.02;
-
-/// `$INSUNITS` for millimetres.
-const INSUNITS_MM: &str = "4";
-
-/// `$MEASUREMENT` for metric.
-const MEASUREMENT_METRIC: &str = "1";
-
-/// The longest block name written, in characters.
-const MAX_NAME_CHARS: usize = 64;
 
 /// The AAMA layer of the cut line and piece text.
 pub const LAYER_CUT: &str = "1";
@@ -40,42 +28,19 @@ pub fn to_dxf(pattern: &Pattern, seam_allowance_cm: f64) -> String {
     let seam_allowance_cm = usable_seam_allowance(seam_allowance_cm);
     let (placed, _) = lay_out(pattern, seam_allowance_cm);
     let names = block_names(placed.iter().map(|p| p.name.as_str()));
-    let mut out = String::new();
-    pair(&mut out, 0, "SECTION");
-    pair(&mut out, 2, "HEADER");
-    pair(&mut out, 9, "$ACADVER");
-    pair(&mut out, 1, "AC1009");
-    pair(&mut out, 9, "$INSUNITS");
-    pair(&mut out, 70, INSUNITS_MM);
-    pair(&mut out, 9, "$MEASUREMENT");
-    pair(&mut out, 70, MEASUREMENT_METRIC);
-    pair(&mut out, 0, "ENDSEC");
-    pair(&mut out, 0, "SECTION");
-    pair(&mut out, 2, "BLOCKS");
+    let mut out = DxfText::default();
+    out.header();
+    out.begin_section("BLOCKS");
     for (place, name) in placed.iter().zip(&names) {
         let panel = &pattern.panels[&place.name];
-        pair(&mut out, 0, "BLOCK");
-        pair(&mut out, 8, "0");
-        pair(&mut out, 2, name);
-        pair(&mut out, 70, "0");
-        point(&mut out, 10, Point::ZERO);
-        pair(&mut out, 3, name);
-        polyline(
-            &mut out,
-            LAYER_CUT,
-            &seam_allowance_outline(panel, seam_allowance_cm),
-        );
+        out.begin_block(name, "0");
+        out.closed_polyline(LAYER_CUT, &seam_allowance_outline(panel, seam_allowance_cm));
         if seam_allowance_cm > 0.0 {
-            polyline(&mut out, LAYER_SEW, &panel.flatten(FLATTEN_CM));
+            out.closed_polyline(LAYER_SEW, &panel.flatten(FLATTEN_CM));
         }
         let bbox = panel.bounding_box();
         let half = Vec2::new(0.0, bbox.height() * 0.3);
-        line(
-            &mut out,
-            LAYER_GRAIN,
-            bbox.center() + half,
-            bbox.center() - half,
-        );
+        out.line(LAYER_GRAIN, bbox.center() + half, bbox.center() - half);
         for stitch in &pattern.stitches {
             for side in stitch.sides.iter().filter(|s| s.panel == place.name) {
                 if side.edge >= panel.edges.len() {
@@ -93,123 +58,32 @@ pub fn to_dxf(pattern: &Pattern, seam_allowance_cm: f64) -> String {
                     } else {
                         -1.0
                     };
-                line(
-                    &mut out,
-                    LAYER_NOTCH,
-                    at,
-                    at + outward * seam_allowance_cm.max(0.5),
-                );
+                out.line(LAYER_NOTCH, at, at + outward * seam_allowance_cm.max(0.5));
             }
         }
-        text(
-            &mut out,
-            LAYER_CUT,
-            bbox.center(),
-            &format!("Piece Name: {name}"),
-        );
-        pair(&mut out, 0, "ENDBLK");
-        pair(&mut out, 8, "0");
+        out.text(LAYER_CUT, bbox.center(), &format!("Piece Name: {name}"));
+        out.end_block("0");
     }
-    pair(&mut out, 0, "ENDSEC");
-    pair(&mut out, 0, "SECTION");
-    pair(&mut out, 2, "ENTITIES");
+    out.end_section();
+    out.begin_section("ENTITIES");
     for (place, name) in placed.iter().zip(&names) {
-        pair(&mut out, 0, "INSERT");
-        pair(&mut out, 8, "0");
-        pair(&mut out, 2, name);
-        point(&mut out, 10, place.offset.to_point());
+        out.insert(name, "0", place.offset.to_point());
     }
-    pair(&mut out, 0, "ENDSEC");
-    pair(&mut out, 0, "EOF");
-    out
-}
-
-/// Names safe as R12 block names and text, one per panel name and all different: characters
-/// other than ASCII letters, digits, `-`, `_` and `$` become `_`, and a name already taken gets
-/// `_2`, `_3`, … appended.
-pub fn block_names<'a>(panel_names: impl Iterator<Item = &'a str>) -> Vec<String> {
-    let mut names: Vec<String> = Vec::new();
-    for panel in panel_names {
-        let safe: String = panel
-            .chars()
-            .take(MAX_NAME_CHARS)
-            .map(|c| {
-                if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '$') {
-                    c
-                } else {
-                    '_'
-                }
-            })
-            .collect();
-        let safe = if safe.is_empty() {
-            "piece".to_string()
-        } else {
-            safe
-        };
-        let mut name = safe.clone();
-        let mut n = 1;
-        while names.contains(&name) {
-            n += 1;
-            name = format!("{safe}_{n}");
-        }
-        names.push(name);
-    }
-    names
-}
-
-fn pair(out: &mut String, code: i32, value: &str) {
-    let _ = writeln!(out, "{code:>3}\n{value}");
-}
-
-fn number(out: &mut String, code: i32, value: f64) {
-    let _ = writeln!(out, "{code:>3}\n{value:.4}");
-}
-
-/// A point in mm with group codes `code`, `code + 10`, `code + 20`.
-fn point(out: &mut String, code: i32, p: Point) {
-    number(out, code, p.x * MM_PER_CM);
-    number(out, code + 10, p.y * MM_PER_CM);
-    number(out, code + 20, 0.0);
-}
-
-fn polyline(out: &mut String, layer: &str, points: &[Point]) {
-    pair(out, 0, "POLYLINE");
-    pair(out, 8, layer);
-    pair(out, 66, "1");
-    pair(out, 70, "1");
-    point(out, 10, Point::ZERO);
-    for p in points {
-        pair(out, 0, "VERTEX");
-        pair(out, 8, layer);
-        point(out, 10, *p);
-    }
-    pair(out, 0, "SEQEND");
-    pair(out, 8, layer);
-}
-
-fn line(out: &mut String, layer: &str, a: Point, b: Point) {
-    pair(out, 0, "LINE");
-    pair(out, 8, layer);
-    point(out, 10, a);
-    point(out, 11, b);
-}
-
-fn text(out: &mut String, layer: &str, at: Point, value: &str) {
-    pair(out, 0, "TEXT");
-    pair(out, 8, layer);
-    point(out, 10, at);
-    number(out, 40, 10.0);
-    pair(out, 1, value);
+    out.end_section();
+    out.end_of_file();
+    out.finish()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::export::dxf::codes::MM_PER_CM;
     use crate::geometry::polygon_signed_area;
     use crate::templates::{TEMPLATES, template};
     use ::dxf::entities::{EntityType, Polyline};
     use ::dxf::enums::{DrawingUnits, Units};
     use ::dxf::{Block, Drawing};
+    use kurbo::Point;
 
     fn read_back(text: &str) -> Drawing {
         Drawing::load(&mut text.as_bytes()).expect("the dxf crate reads the export")
