@@ -80,6 +80,61 @@ fn sample_then_validate_then_render() {
 }
 
 #[test]
+fn render_writes_dxf_astm_and_a_png_at_the_chosen_resolution() {
+    let sample = scratch("jacket.json");
+    let out = tailor(&[
+        "sample",
+        "jacket",
+        "--seed",
+        "2",
+        "-o",
+        sample.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let (astm, png) = (scratch("jacket-astm.dxf"), scratch("jacket.png"));
+    let out = tailor(&[
+        "render",
+        sample.to_str().unwrap(),
+        "--dxf-astm",
+        astm.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+        "--dpi",
+        "36",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&astm).unwrap();
+    assert!(text.contains("Style Name: jacket") && text.contains("Piece Name: front"));
+    let pattern = pattern::Pattern::from_json(&std::fs::read_to_string(&sample).unwrap()).unwrap();
+    let options = pattern::export::png::PngOptions {
+        dpi: 36.0,
+        ..Default::default()
+    };
+    let image = image::open(&png).expect("a PNG").to_rgb8();
+    let size = (u64::from(image.width()), u64::from(image.height()));
+    assert_eq!(size, pattern::export::png::png_size(&pattern, &options));
+
+    let out = tailor(&[
+        "render",
+        sample.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+        "--dpi",
+        "1200",
+    ]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("dpi or less"), "{err}");
+    let out = tailor(&["render", sample.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("nothing to write"));
+}
+
+#[test]
 fn same_seed_writes_the_same_sample() {
     let (a, b) = (scratch("a.json"), scratch("b.json"));
     for path in [&a, &b] {

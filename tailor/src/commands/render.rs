@@ -1,25 +1,37 @@
-//! `tailor render PATTERN.json --svg OUT.svg [--dxf OUT.dxf] [--pdf OUT.pdf --paper a4|letter]
-//! [--inches] [--seam-allowance CM]`.
+//! `tailor render PATTERN.json [--svg OUT.svg] [--dxf OUT.dxf] [--dxf-astm OUT.dxf]
+//! [--pdf OUT.pdf --paper a4|letter] [--png OUT.png --dpi N] [--inches] [--seam-allowance CM]`.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
+use pattern::export::dxf::{AstmOptions, to_astm_dxf, to_dxf};
 use pattern::export::pdf::{Paper, PdfOptions, to_tiled_pdf};
+use pattern::export::png::{DEFAULT_DPI, PngOptions, to_png};
 use pattern::export::svg::{SvgOptions, to_svg};
-use pattern::export::{DEFAULT_SEAM_ALLOWANCE_CM, Units, dxf::to_dxf};
+use pattern::export::{DEFAULT_SEAM_ALLOWANCE_CM, Units};
 
 /// Arguments of `tailor render`.
 #[derive(clap::Args)]
 pub struct Args {
     /// The pattern file.
     pattern: PathBuf,
-    /// Where to write the SVG.
+    /// Where to write the SVG, if wanted.
     #[arg(long)]
-    svg: PathBuf,
+    svg: Option<PathBuf>,
     /// Where to write the DXF-AAMA file, if wanted.
     #[arg(long)]
     dxf: Option<PathBuf>,
+    /// Where to write the DXF-ASTM (D6673-10) file, if wanted; its style name is the pattern
+    /// file's name.
+    #[arg(long)]
+    dxf_astm: Option<PathBuf>,
+    /// Where to write a PNG picture of the sheet, if wanted.
+    #[arg(long)]
+    png: Option<PathBuf>,
+    /// The PNG's resolution in dots per inch.
+    #[arg(long, default_value_t = DEFAULT_DPI)]
+    dpi: f64,
     /// Where to write the tiled PDF for home printing, if wanted.
     #[arg(long)]
     pdf: Option<PathBuf>,
@@ -45,17 +57,40 @@ enum PaperArg {
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
+    let outputs = [&args.svg, &args.dxf, &args.dxf_astm, &args.pdf, &args.png];
+    if outputs.iter().all(|o| o.is_none()) {
+        bail!("nothing to write: give --svg, --dxf, --dxf-astm, --pdf or --png");
+    }
     let pattern = super::read_pattern(&args.pattern)?;
     let units = if args.inches { Units::Inch } else { Units::Cm };
-    let options = SvgOptions {
-        seam_allowance_cm: args.seam_allowance,
-        units,
-    };
-    std::fs::write(&args.svg, to_svg(&pattern, &options))
-        .with_context(|| format!("writing {}", args.svg.display()))?;
+    if let Some(path) = &args.svg {
+        let options = SvgOptions {
+            seam_allowance_cm: args.seam_allowance,
+            units,
+        };
+        write(path, to_svg(&pattern, &options))?;
+    }
     if let Some(path) = &args.dxf {
-        std::fs::write(path, to_dxf(&pattern, args.seam_allowance))
-            .with_context(|| format!("writing {}", path.display()))?;
+        write(path, to_dxf(&pattern, args.seam_allowance))?;
+    }
+    if let Some(path) = &args.dxf_astm {
+        let style_name = args
+            .pattern
+            .file_stem()
+            .map_or("pattern".into(), |s| s.to_string_lossy().into_owned());
+        let options = AstmOptions {
+            seam_allowance_cm: args.seam_allowance,
+            style_name,
+        };
+        write(path, to_astm_dxf(&pattern, &options))?;
+    }
+    if let Some(path) = &args.png {
+        let options = PngOptions {
+            dpi: args.dpi,
+            seam_allowance_cm: args.seam_allowance,
+            units,
+        };
+        write(path, to_png(&pattern, &options).context("making the PNG")?)?;
     }
     if let Some(path) = &args.pdf {
         let paper = match args.paper {
@@ -67,8 +102,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
             seam_allowance_cm: args.seam_allowance,
             units,
         };
-        let bytes = to_tiled_pdf(&pattern, &options).context("making the PDF")?;
-        std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))?;
+        write(
+            path,
+            to_tiled_pdf(&pattern, &options).context("making the PDF")?,
+        )?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn write(path: &std::path::Path, bytes: impl AsRef<[u8]>) -> Result<()> {
+    std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
 }
