@@ -1,10 +1,12 @@
 //! Exports in a real browser: each button downloads the shown pattern, and each file reads back
-//! with the panels the editor shows.
+//! with the panels the editor shows (the PNG at the resolution chosen beside its button).
 
 use e2e::ComputeMode;
 use e2e::downloads::downloaded;
 use e2e::editor::{EditorPage, TEE_SLOTS};
+use pattern::export::dxf::astm;
 use pattern::export::pdf::{Paper, PdfOptions, page_plan, printed_drawing};
+use pattern::export::png::{PngOptions, png_size};
 use std::path::Path;
 
 /// The MediaBox sizes of a PDF's pages, as written.
@@ -63,7 +65,16 @@ async fn every_export_reads_back(mode: ComputeMode) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
     let mut names: Vec<String> = page.panels().await.into_iter().map(|p| p.0).collect();
     names.sort();
-    for id in ["svg", "json", "dxf", "pdf-a4", "pdf-letter"] {
+    page.click("#png-dpi option[value='25']").await;
+    for id in [
+        "svg",
+        "json",
+        "dxf",
+        "dxf-astm",
+        "pdf-a4",
+        "pdf-letter",
+        "png",
+    ] {
         page.click(&format!("#export-{id}")).await;
     }
 
@@ -83,9 +94,46 @@ async fn every_export_reads_back(mode: ComputeMode) {
     read.sort();
     assert_eq!(read, names.iter().collect::<Vec<_>>());
 
-    let dxf_path = downloaded(dir.path(), ".dxf").await;
+    let dxf_path = downloaded(dir.path(), "-aama.dxf").await;
     let drawing = dxf::Drawing::load_file(dxf_path.to_str().unwrap()).unwrap();
     assert_eq!(drawing.blocks().count(), names.len());
+
+    let astm_path = downloaded(dir.path(), "-astm.dxf").await;
+    let drawing = dxf::Drawing::load_file(astm_path.to_str().unwrap()).unwrap();
+    let mut blocks: Vec<String> = drawing.blocks().map(|b| b.name.clone()).collect();
+    blocks.sort();
+    assert_eq!(blocks, names, "one ASTM block per piece");
+    for block in drawing.blocks() {
+        let layers: Vec<&str> = block
+            .entities
+            .iter()
+            .map(|e| e.common.layer.as_str())
+            .collect();
+        for layer in [
+            astm::LAYER_BOUNDARY,
+            astm::LAYER_TURN_POINTS,
+            astm::LAYER_NOTCHES,
+            astm::LAYER_GRAIN,
+            astm::LAYER_SEW,
+            astm::LAYER_ANNOTATION,
+            astm::LAYER_BOUNDARY_QUALITY,
+            astm::LAYER_SEW_QUALITY,
+        ] {
+            assert!(layers.contains(&layer), "{}: layer {layer}", block.name);
+        }
+    }
+
+    let png_path = downloaded(dir.path(), ".png").await;
+    let image = image::open(&png_path).expect("the PNG decodes").to_rgb8();
+
+    let options = PngOptions {
+        dpi: 25.0,
+        ..PngOptions::default()
+    };
+    let size = (u64::from(image.width()), u64::from(image.height()));
+    assert_eq!(size, png_size(&pattern, &options), "the sheet at 25 dpi");
+    let inked = image.pixels().filter(|p| p.0 != [255, 255, 255]).count();
+    assert!(inked > 1000, "{inked} inked pixels");
 
     let a4 = downloaded(dir.path(), "-a4.pdf").await;
     check_pdf(&a4, &pattern, Paper::A4, "595.28 841.89");

@@ -67,7 +67,7 @@ async fn every_request_stays_on_the_app(mode: ComputeMode) {
     page.click_and_repredict("#slot-toggle-3").await;
     page.type_prompt("make it a dress").await;
     page.click_and_repredict("#prompt-apply").await;
-    for id in ["svg", "json", "dxf", "pdf-a4"] {
+    for id in ["svg", "json", "dxf", "dxf-astm", "pdf-a4", "png"] {
         page.click(&format!("#export-{id}")).await;
     }
     page.click("#copy-link").await;

@@ -8,6 +8,7 @@ use leptos::ev;
 use leptos::prelude::*;
 use model::Device;
 use pattern::classes::{CLASS_SLOTS, PANEL_CLASS_COUNT};
+use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
 
 use crate::browser::yield_to_browser;
@@ -311,6 +312,7 @@ pub fn Editor() -> impl IntoView {
         })
     });
     let enabled = Signal::derive(move || editing.with(Option::is_some));
+    let png_dpi = RwSignal::new(DEFAULT_DPI);
     let settings = Signal::derive(move || ExportSettings {
         units: units.get(),
         seam_allowance_cm: if seam.get() {
@@ -318,6 +320,7 @@ pub fn Editor() -> impl IntoView {
         } else {
             0.0
         },
+        png_dpi: png_dpi.get(),
     });
     let stem = Signal::derive(move || {
         editing.with(|e| {
@@ -370,7 +373,7 @@ pub fn Editor() -> impl IntoView {
                     <SlotToggles instruction=instruction on_edit=on_edit />
                     <SketchPad enabled=enabled chosen=sketch_slot on_edit=on_edit />
                     <ShareLink enabled=enabled link=link on_copy=on_copy />
-                    <ExportButtons shown=Signal::from(shown) settings=settings stem=stem message=message />
+                    <ExportButtons shown=Signal::from(shown) settings=settings png_dpi=png_dpi stem=stem message=message />
                 </div>
                 <div class="main">
                     <PatternView shown=Signal::from(shown) selected=selected units=units seam=seam />

@@ -1,9 +1,11 @@
-//! The export buttons: the shown pattern as SVG, JSON, DXF or a tiled PDF on A4 or Letter.
+//! The export buttons: the shown pattern as SVG, JSON, DXF-AAMA, DXF-ASTM, a tiled PDF on A4 or
+//! Letter, or a PNG picture at the resolution chosen beside its button.
 
 use leptos::prelude::*;
 use pattern::Pattern;
-use pattern::export::dxf::to_dxf;
+use pattern::export::dxf::{AstmOptions, to_astm_dxf, to_dxf};
 use pattern::export::pdf::{Paper, PdfOptions, to_tiled_pdf};
+use pattern::export::png::{PngOptions, to_png};
 use pattern::export::svg::{SvgOptions, to_svg};
 
 use crate::download::download;
@@ -20,18 +22,27 @@ pub enum ExportFormat {
     Json,
     /// A DXF-AAMA drawing, one block per panel.
     Dxf,
+    /// A DXF-ASTM (D6673-10) drawing, one block per panel.
+    DxfAstm,
     /// A tiled PDF on printer paper.
     Pdf(Paper),
+    /// A PNG picture of the sheet.
+    Png,
 }
 
 /// Every format, in the order of the buttons.
-const FORMATS: [ExportFormat; 5] = [
+const FORMATS: [ExportFormat; 7] = [
     ExportFormat::Svg,
     ExportFormat::Json,
     ExportFormat::Dxf,
+    ExportFormat::DxfAstm,
     ExportFormat::Pdf(Paper::A4),
     ExportFormat::Pdf(Paper::Letter),
+    ExportFormat::Png,
 ];
+
+/// The resolutions (dpi) the PNG export offers.
+const PNG_DPIS: [f64; 5] = [25.0, 50.0, 100.0, 150.0, 300.0];
 
 /// What the editor exports: the shown pattern, in the editor's units and seam allowance.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,6 +51,8 @@ pub struct ExportSettings {
     pub units: Units,
     /// The seam allowance in cm (0 for none).
     pub seam_allowance_cm: f64,
+    /// The PNG's resolution in dots per inch.
+    pub png_dpi: f64,
 }
 
 impl ExportFormat {
@@ -49,8 +62,10 @@ impl ExportFormat {
             ExportFormat::Svg => "svg",
             ExportFormat::Json => "json",
             ExportFormat::Dxf => "dxf",
+            ExportFormat::DxfAstm => "dxf-astm",
             ExportFormat::Pdf(Paper::A4) => "pdf-a4",
             ExportFormat::Pdf(Paper::Letter) => "pdf-letter",
+            ExportFormat::Png => "png",
         }
     }
 
@@ -59,9 +74,11 @@ impl ExportFormat {
         match self {
             ExportFormat::Svg => "SVG",
             ExportFormat::Json => "JSON",
-            ExportFormat::Dxf => "DXF",
+            ExportFormat::Dxf => "DXF (AAMA)",
+            ExportFormat::DxfAstm => "DXF (ASTM)",
             ExportFormat::Pdf(Paper::A4) => "PDF (A4)",
             ExportFormat::Pdf(Paper::Letter) => "PDF (Letter)",
+            ExportFormat::Png => "PNG",
         }
     }
 
@@ -70,9 +87,11 @@ impl ExportFormat {
         match self {
             ExportFormat::Svg => format!("{stem}.svg"),
             ExportFormat::Json => format!("{stem}.json"),
-            ExportFormat::Dxf => format!("{stem}.dxf"),
+            ExportFormat::Dxf => format!("{stem}-aama.dxf"),
+            ExportFormat::DxfAstm => format!("{stem}-astm.dxf"),
             ExportFormat::Pdf(Paper::A4) => format!("{stem}-a4.pdf"),
             ExportFormat::Pdf(Paper::Letter) => format!("{stem}-letter.pdf"),
+            ExportFormat::Png => format!("{stem}.png"),
         }
     }
 
@@ -81,13 +100,19 @@ impl ExportFormat {
         match self {
             ExportFormat::Svg => "image/svg+xml",
             ExportFormat::Json => "application/json",
-            ExportFormat::Dxf => "application/dxf",
+            ExportFormat::Dxf | ExportFormat::DxfAstm => "application/dxf",
             ExportFormat::Pdf(_) => "application/pdf",
+            ExportFormat::Png => "image/png",
         }
     }
 
-    /// The file's bytes for `pattern`.
-    pub fn bytes(self, pattern: &Pattern, settings: ExportSettings) -> Result<Vec<u8>, String> {
+    /// The file's bytes for `pattern` of the design named `stem`.
+    pub fn bytes(
+        self,
+        pattern: &Pattern,
+        settings: ExportSettings,
+        stem: &str,
+    ) -> Result<Vec<u8>, String> {
         let units = settings.units.export_units();
         match self {
             ExportFormat::Svg => Ok(to_svg(
@@ -100,6 +125,22 @@ impl ExportFormat {
             .into_bytes()),
             ExportFormat::Json => Ok(pattern.to_json().into_bytes()),
             ExportFormat::Dxf => Ok(to_dxf(pattern, settings.seam_allowance_cm).into_bytes()),
+            ExportFormat::DxfAstm => {
+                let options = AstmOptions {
+                    seam_allowance_cm: settings.seam_allowance_cm,
+                    style_name: stem.to_string(),
+                };
+                Ok(to_astm_dxf(pattern, &options).into_bytes())
+            }
+            ExportFormat::Png => to_png(
+                pattern,
+                &PngOptions {
+                    dpi: settings.png_dpi,
+                    seam_allowance_cm: settings.seam_allowance_cm,
+                    units,
+                },
+            )
+            .map_err(|e| format!("the PNG could not be made: {e}")),
             ExportFormat::Pdf(paper) => to_tiled_pdf(
                 pattern,
                 &PdfOptions {
@@ -113,11 +154,14 @@ impl ExportFormat {
     }
 }
 
-/// `#export-svg`, `#export-json`, `#export-dxf`, `#export-pdf-a4` and `#export-pdf-letter`.
+/// `#export-svg`, `#export-json`, `#export-dxf`, `#export-dxf-astm`, `#export-pdf-a4`,
+/// `#export-pdf-letter` and `#export-png`, and `#png-dpi`, which sets `png_dpi` (what
+/// `settings` takes its resolution from).
 #[component]
 pub fn ExportButtons(
     shown: Signal<Option<Prediction>>,
     settings: Signal<ExportSettings>,
+    png_dpi: RwSignal<f64>,
     stem: Signal<String>,
     message: RwSignal<Option<Message>>,
 ) -> impl IntoView {
@@ -128,9 +172,10 @@ pub fn ExportButtons(
                 let Some(shown) = shown.get_untracked() else {
                     return;
                 };
-                let name = format.file_name(&stem.get_untracked());
+                let stem = stem.get_untracked();
+                let name = format.file_name(&stem);
                 let saved = format
-                    .bytes(&shown.pattern, settings.get_untracked())
+                    .bytes(&shown.pattern, settings.get_untracked(), &stem)
                     .and_then(|bytes| download(&name, format.mime(), &bytes));
                 if let Err(why) = saved {
                     message.set(Some(Message::error(why)));
@@ -147,10 +192,33 @@ pub fn ExportButtons(
             }
         })
         .collect_view();
+    let dpi_options = PNG_DPIS
+        .into_iter()
+        .map(|dpi| {
+            view! {
+                <option value=dpi.to_string() selected=move || png_dpi.get() == dpi>
+                    {format!("{dpi} dpi")}
+                </option>
+            }
+        })
+        .collect_view();
     view! {
         <div class="exports">
             <span>"Export "</span>
             {buttons}
+            <label>
+                " PNG at "
+                <select
+                    id="png-dpi"
+                    on:change=move |ev| {
+                        if let Ok(dpi) = event_target_value(&ev).parse() {
+                            png_dpi.set(dpi);
+                        }
+                    }
+                >
+                    {dpi_options}
+                </select>
+            </label>
         </div>
     }
 }
@@ -167,13 +235,20 @@ mod tests {
         let settings = ExportSettings {
             units: Units::Inch,
             seam_allowance_cm: 1.0,
+            png_dpi: 20.0,
         };
         for format in FORMATS {
-            let bytes = format.bytes(&tee, settings).unwrap();
+            let bytes = format.bytes(&tee, settings, "tee").unwrap();
             assert!(!bytes.is_empty(), "{format:?}");
             assert!(format.file_name("tee").starts_with("tee"));
         }
-        let pdf = ExportFormat::Pdf(Paper::A4).bytes(&tee, settings).unwrap();
+        let pdf = ExportFormat::Pdf(Paper::A4)
+            .bytes(&tee, settings, "tee")
+            .unwrap();
         assert!(pdf.starts_with(b"%PDF"));
+        let png = ExportFormat::Png.bytes(&tee, settings, "tee").unwrap();
+        assert!(png.starts_with(b"\x89PNG"));
+        let astm = ExportFormat::DxfAstm.bytes(&tee, settings, "tee").unwrap();
+        assert!(String::from_utf8(astm).unwrap().contains("Style Name: tee"));
     }
 }
