@@ -78,28 +78,13 @@ pub fn to_dxf(pattern: &Pattern, seam_allowance_cm: f64) -> String {
 mod tests {
     use super::*;
     use crate::export::dxf::codes::MM_PER_CM;
+    use crate::export::dxf::read_back::{polylines, read_back};
     use crate::geometry::polygon_signed_area;
     use crate::templates::{TEMPLATES, template};
+    use ::dxf::Block;
     use ::dxf::entities::{EntityType, Polyline};
     use ::dxf::enums::{DrawingUnits, Units};
-    use ::dxf::{Block, Drawing};
     use kurbo::Point;
-
-    fn read_back(text: &str) -> Drawing {
-        Drawing::load(&mut text.as_bytes()).expect("the dxf crate reads the export")
-    }
-
-    fn polylines<'a>(block: &'a Block, layer: &str) -> Vec<&'a Polyline> {
-        block
-            .entities
-            .iter()
-            .filter(|e| e.common.layer == layer)
-            .filter_map(|e| match &e.specific {
-                EntityType::Polyline(p) => Some(p),
-                _ => None,
-            })
-            .collect()
-    }
 
     fn area_mm2(polyline: &Polyline) -> f64 {
         let points: Vec<Point> = polyline

@@ -286,14 +286,11 @@ fn exit_point(points: &[Point], from: Point, direction: Vec2) -> Option<Point> {
 mod tests {
     use super::*;
     use crate::export::dxf::codes::MM_PER_CM;
+    use crate::export::dxf::read_back::{polylines, read_back};
     use crate::geometry::polygon_signed_area;
     use crate::templates::{TEMPLATES, template};
+    use ::dxf::Block;
     use ::dxf::entities::{Entity, EntityType, Polyline};
-    use ::dxf::{Block, Drawing};
-
-    fn read_back(text: &str) -> Drawing {
-        Drawing::load(&mut text.as_bytes()).expect("the dxf crate reads the export")
-    }
 
     fn on<'a>(block: &'a Block, layer: &str) -> Vec<&'a Entity> {
         block
@@ -303,11 +300,12 @@ mod tests {
             .collect()
     }
 
-    fn polyline_points(e: &Entity) -> Option<Vec<Point>> {
-        match &e.specific {
-            EntityType::Polyline(p) => Some(vertices_cm(p)),
-            _ => None,
-        }
+    /// The polylines of `block` on `layer`, their vertices in cm.
+    fn outlines(block: &Block, layer: &str) -> Vec<Vec<Point>> {
+        polylines(block, layer)
+            .into_iter()
+            .map(vertices_cm)
+            .collect()
     }
 
     fn vertices_cm(p: &Polyline) -> Vec<Point> {
@@ -358,14 +356,8 @@ mod tests {
                     block.entities.iter().all(|e| e.common.layer != "0"),
                     "{what}: layer 0 is not used"
                 );
-                let boundary: Vec<Vec<Point>> = on(block, LAYER_BOUNDARY)
-                    .into_iter()
-                    .filter_map(polyline_points)
-                    .collect();
-                let sew: Vec<Vec<Point>> = on(block, LAYER_SEW)
-                    .into_iter()
-                    .filter_map(polyline_points)
-                    .collect();
+                let boundary = outlines(block, LAYER_BOUNDARY);
+                let sew = outlines(block, LAYER_SEW);
                 assert_eq!((boundary.len(), sew.len()), (1, 1), "{what}");
                 let sewn = panel.area();
                 assert!((polygon_signed_area(&sew[0]).abs() - sewn).abs() < 0.01 * sewn);
@@ -374,10 +366,7 @@ mod tests {
                     (LAYER_BOUNDARY_QUALITY, &boundary[0]),
                     (LAYER_SEW_QUALITY, &sew[0]),
                 ] {
-                    let quality: Vec<Vec<Point>> = on(block, layer)
-                        .into_iter()
-                        .filter_map(polyline_points)
-                        .collect();
+                    let quality = outlines(block, layer);
                     assert_eq!(quality, vec![copy_of.clone()], "{what}: layer {layer}");
                 }
                 let vertices = boundary[0].len() + sew[0].len();
@@ -504,8 +493,8 @@ mod tests {
         let drawing = read_back(&text);
         for block in drawing.blocks() {
             let panel = &t.panels[&block.name];
-            let boundary = polyline_points(on(block, LAYER_BOUNDARY)[0]).unwrap();
-            let area = polygon_signed_area(&boundary).abs();
+            let boundary = &outlines(block, LAYER_BOUNDARY)[0];
+            let area = polygon_signed_area(boundary).abs();
             assert!((area - panel.area()).abs() < 0.01 * panel.area());
             assert!(on(block, LAYER_SEW).is_empty() && on(block, LAYER_SEW_QUALITY).is_empty());
         }

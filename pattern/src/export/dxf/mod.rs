@@ -7,6 +7,8 @@
 pub mod aama;
 pub mod astm;
 mod codes;
+#[cfg(test)]
+mod read_back;
 
 pub use aama::to_dxf;
 pub use astm::{AstmOptions, to_astm_dxf};
