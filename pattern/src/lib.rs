@@ -20,6 +20,7 @@ pub mod pattern;
 pub mod rotation;
 pub mod sampling;
 pub mod stitch;
+pub mod stitch_lengths;
 pub mod templates;
 pub mod validation;
 
@@ -29,3 +30,4 @@ pub use json::FormatError;
 pub use panel::Panel;
 pub use pattern::{Dialect, Pattern};
 pub use stitch::{Stitch, StitchSide};
+pub use stitch_lengths::{StitchMismatch, stitch_mismatches};

@@ -2,10 +2,10 @@
 //! lengths, the numbered marks of stitched edges and the stitches whose two edges differ.
 
 use kurbo::{Affine, BezPath, PathEl, Point, Rect, Shape, Vec2};
-use pattern::Pattern;
 use pattern::export::layout::lay_out;
 use pattern::export::seam::seam_allowance_outline;
 use pattern::export::svg::stitch_colour;
+use pattern::{Pattern, StitchMismatch, stitch_mismatches};
 
 /// Stitched edges whose lengths differ by more than this many cm get a warning.
 pub const MISMATCH_LIMIT_CM: f64 = 1.0;
@@ -56,17 +56,6 @@ pub struct SheetPanel {
     pub edges: Vec<SheetEdge>,
 }
 
-/// A stitch whose two edges differ in length by more than [`MISMATCH_LIMIT_CM`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct Mismatch {
-    /// The stitch's number, from 1.
-    pub number: usize,
-    /// The two sides, e.g. `front edge 3`.
-    pub sides: [String; 2],
-    /// The two edge lengths in cm.
-    pub lengths_cm: [f64; 2],
-}
-
 /// The whole drawing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sheet {
@@ -74,8 +63,8 @@ pub struct Sheet {
     pub panels: Vec<SheetPanel>,
     /// The sheet's extent in cm.
     pub size: Rect,
-    /// The stitches whose edges differ.
-    pub mismatches: Vec<Mismatch>,
+    /// The stitches whose edges differ by more than [`MISMATCH_LIMIT_CM`].
+    pub mismatches: Vec<StitchMismatch>,
 }
 
 /// Lays out `pattern` with a seam allowance of `seam_allowance_cm` (0 for none); `slot_of` names
@@ -129,29 +118,8 @@ pub fn build_sheet(
     Sheet {
         panels,
         size,
-        mismatches: mismatches(pattern),
+        mismatches: stitch_mismatches(pattern, MISMATCH_LIMIT_CM),
     }
-}
-
-fn mismatches(pattern: &Pattern) -> Vec<Mismatch> {
-    let length = |side: &pattern::StitchSide| {
-        let panel = pattern.panels.get(&side.panel)?;
-        (side.edge < panel.edges.len()).then(|| panel.edge_length(side.edge))
-    };
-    pattern
-        .stitches
-        .iter()
-        .enumerate()
-        .filter_map(|(s, stitch)| {
-            let [a, b] = &stitch.sides;
-            let lengths_cm = [length(a)?, length(b)?];
-            ((lengths_cm[0] - lengths_cm[1]).abs() > MISMATCH_LIMIT_CM).then(|| Mismatch {
-                number: s + 1,
-                sides: [a, b].map(|side| format!("{} edge {}", side.panel, side.edge + 1)),
-                lengths_cm,
-            })
-        })
-        .collect()
 }
 
 /// The point halfway along `edge` (by length), moved a little into the panel.
@@ -236,16 +204,16 @@ mod tests {
     }
 
     #[wasm_bindgen_test]
-    fn a_stretched_edge_is_reported() {
+    fn a_stretched_edge_is_listed_on_the_sheet() {
         let mut tee = template("tee").unwrap();
-        assert!(mismatches(&tee).is_empty());
+        assert!(build_sheet(&tee, |_| None, 0.0).mismatches.is_empty());
         let side = tee.stitches[0].sides[0].clone();
         let panel = tee.panels.get_mut(&side.panel).unwrap();
         let end = panel.edges[side.edge].end();
         let start = panel.edges[side.edge].start();
         let stretched = panel.vertices[end] + (panel.vertices[end] - panel.vertices[start]) * 0.5;
         panel.vertices[end] = stretched;
-        let found = mismatches(&tee);
-        assert!(found.iter().any(|m| m.number == 1), "{found:?}");
+        let found = build_sheet(&tee, |_| None, 0.0).mismatches;
+        assert!(found.iter().any(|m| m.stitch == 0), "{found:?}");
     }
 }

@@ -321,16 +321,18 @@ fn StitchWarnings(sheet: Memo<Option<Sheet>>, units: RwSignal<Units>) -> impl In
             .mismatches
             .iter()
             .map(|m| {
+                let [a, b] = m
+                    .sides
+                    .clone()
+                    .map(|s| format!("{} edge {}", s.panel, s.edge + 1));
+                let number = m.stitch + 1;
                 let text = format!(
-                    "Stitch {}: {} ({}) and {} ({}) differ by {}.",
-                    m.number,
-                    m.sides[0],
+                    "Stitch {number}: {a} ({}) and {b} ({}) differ by {}.",
                     u.format(m.lengths_cm[0]),
-                    m.sides[1],
                     u.format(m.lengths_cm[1]),
-                    u.format((m.lengths_cm[0] - m.lengths_cm[1]).abs()),
+                    u.format(m.difference_cm()),
                 );
-                view! { <li data-stitch=m.number>{text}</li> }
+                view! { <li data-stitch=number>{text}</li> }
             })
             .collect_view();
         Some(view! { <ul id="stitch-warnings" class="warnings">{items}</ul> })
