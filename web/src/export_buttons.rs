@@ -41,8 +41,9 @@ const FORMATS: [ExportFormat; 7] = [
     ExportFormat::Png,
 ];
 
-/// The resolutions (dpi) the PNG export offers.
-const PNG_DPIS: [f64; 5] = [25.0, 50.0, 100.0, 150.0, 300.0];
+/// The resolutions (dpi) the PNG export offers: a whole sheet stays within the PNG's pixel budget
+/// up to 61 dpi (a hooded jacket) to 133 dpi (a sleeveless one); the PDF is for printing at 1:1.
+const PNG_DPIS: [f64; 4] = [25.0, 40.0, 50.0, 60.0];
 
 /// What the editor exports: the shown pattern, in the editor's units and seam allowance.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -114,14 +114,11 @@ pub fn to_png(pattern: &Pattern, options: &PngOptions) -> Result<Vec<u8>, PngErr
         .chunks_exact(4)
         .flat_map(|px| [px[0], px[1], px[2]])
         .collect();
+    let (columns, rows) = (pixmap.width(), pixmap.height());
+    drop(pixmap);
     let mut bytes = Vec::new();
     PngEncoder::new(&mut bytes)
-        .write_image(
-            &rgb,
-            pixmap.width(),
-            pixmap.height(),
-            ExtendedColorType::Rgb8,
-        )
+        .write_image(&rgb, columns, rows, ExtendedColorType::Rgb8)
         .map_err(|e| PngError::Encode(e.to_string()))?;
     Ok(with_resolution(bytes, dpi))
 }
