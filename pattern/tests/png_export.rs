@@ -2,7 +2,7 @@
 //! for the chosen resolution, ink in every stitch's colour, a scale bar of the right length, the
 //! resolution recorded for printing, and refusals that say what would work.
 
-use pattern::export::drawing::stitch_colour;
+use pattern::export::drawing::{colour_bytes, stitch_colour};
 use pattern::export::png::{MAX_PIXELS, PngError, PngOptions, SCALE_BAND_CM, png_size, to_png};
 use pattern::export::{CM_PER_INCH, Units};
 use pattern::templates::template;
@@ -11,11 +11,6 @@ fn decode(bytes: &[u8]) -> image::RgbImage {
     image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
         .expect("the image crate decodes the export")
         .to_rgb8()
-}
-
-fn rgb(hex: &str) -> [u8; 3] {
-    let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap();
-    [byte(1), byte(3), byte(5)]
 }
 
 fn close(a: [u8; 3], b: [u8; 3]) -> bool {
@@ -43,7 +38,7 @@ fn the_tee_decodes_at_its_resolutions_size_with_ink_in_every_stitch_colour() {
         100.0 * inked / pixels
     );
     for s in 0..tee.stitches.len() {
-        let colour = rgb(stitch_colour(s));
+        let colour = colour_bytes(stitch_colour(s)).unwrap();
         let count = image.pixels().filter(|p| close(p.0, colour)).count();
         assert!(count > 20, "stitch {s}: {count} pixels of {colour:?}");
     }

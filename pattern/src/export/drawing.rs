@@ -36,6 +36,13 @@ pub fn stitch_colour(index: usize) -> &'static str {
     STITCH_COLOURS[index % STITCH_COLOURS.len()]
 }
 
+/// The red, green and blue bytes of a `#rrggbb` colour (`None` when it is not one).
+pub fn colour_bytes(hex: &str) -> Option<[u8; 3]> {
+    let digits = hex.strip_prefix('#').filter(|h| h.len() == 6)?;
+    let byte = |i: usize| u8::from_str_radix(digits.get(i..i + 2)?, 16).ok();
+    Some([byte(0)?, byte(2)?, byte(4)?])
+}
+
 /// What an item is, so a writer can name it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Role {
@@ -363,6 +370,13 @@ mod tests {
                     .all(|i| i.style.colour == stitch_colour(s) && i.style.visible)
             );
         }
+    }
+
+    #[test]
+    fn colours_are_read_from_hex() {
+        assert_eq!(colour_bytes("#e6194b"), Some([0xe6, 0x19, 0x4b]));
+        assert_eq!(colour_bytes("e6194b"), None);
+        assert_eq!(colour_bytes("#e6194"), None);
     }
 
     #[test]

@@ -6,7 +6,7 @@ use tiny_skia::{
     Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, StrokeDash, Transform,
 };
 
-use super::drawing::{BLACK, Drawing, Shape, Style};
+use super::drawing::{BLACK, Drawing, Shape, Style, colour_bytes};
 use super::font::text_outline;
 use super::units::Units;
 
@@ -141,18 +141,11 @@ impl Painter<'_> {
 
 /// A solid anti-aliased paint of `#rrggbb` (black when it cannot be read).
 fn paint_of(colour: &str) -> Paint<'static> {
-    let [r, g, b] = rgb(colour).unwrap_or([0, 0, 0]);
+    let [r, g, b] = colour_bytes(colour).unwrap_or([0, 0, 0]);
     let mut paint = Paint::default();
     paint.set_color_rgba8(r, g, b, 255);
     paint.anti_alias = true;
     paint
-}
-
-/// The bytes of a `#rrggbb` colour.
-fn rgb(colour: &str) -> Option<[u8; 3]> {
-    let hex = colour.strip_prefix('#').filter(|h| h.len() == 6)?;
-    let byte = |i: usize| u8::from_str_radix(hex.get(i..i + 2)?, 16).ok();
-    Some([byte(0)?, byte(2)?, byte(4)?])
 }
 
 /// A kurbo path as tiny-skia's (`None` when it is empty).
@@ -181,16 +174,4 @@ fn skia_path(path: &BezPath) -> Option<tiny_skia::Path> {
         }
     }
     builder.finish()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn colours_are_read_from_hex() {
-        assert_eq!(rgb("#e6194b"), Some([0xe6, 0x19, 0x4b]));
-        assert_eq!(rgb("e6194b"), None);
-        assert_eq!(rgb("#e6194"), None);
-    }
 }

@@ -151,7 +151,8 @@ fn write_piece(
         let sew = seam_allowance_points(panel, 0.0);
         outline(out, LAYER_SEW, LAYER_SEW_QUALITY, &sew);
     }
-    for notch in notches(pattern, panel_name, panel, allowance) {
+    let cut: Vec<Point> = boundary.iter().map(|p| p.at).collect();
+    for notch in notches(pattern, panel_name, panel, &cut, allowance) {
         out.point_entity(LAYER_NOTCHES, notch.at, Some(notch.angle_deg));
     }
     let mut label_at = panel.bounding_box().center();
@@ -209,13 +210,16 @@ fn first_line(path: &BezPath) -> Option<(Point, Point)> {
 }
 
 /// The slit notches of panel `name`: one at each end of each stitched edge, where the line
-/// square to the edge through its end leaves the piece's boundary (`allowance` cm outside the
-/// sewing line at a convex corner, further at a reflex one), cutting inwards square to the edge.
-pub fn notches(pattern: &Pattern, name: &str, panel: &Panel, allowance: f64) -> Vec<Notch> {
-    let boundary: Vec<Point> = seam_allowance_points(panel, allowance)
-        .into_iter()
-        .map(|p| p.at)
-        .collect();
+/// square to the edge through its end leaves the piece's `boundary` (its cut line for a seam
+/// allowance of `allowance` cm: that far outside the sewing line at a convex corner, further at
+/// a reflex one), cutting inwards square to the edge.
+pub fn notches(
+    pattern: &Pattern,
+    name: &str,
+    panel: &Panel,
+    boundary: &[Point],
+    allowance: f64,
+) -> Vec<Notch> {
     let inward_sign = if panel.signed_area() >= 0.0 {
         1.0
     } else {
@@ -247,7 +251,7 @@ pub fn notches(pattern: &Pattern, name: &str, panel: &Panel, allowance: f64) -> 
             let along = tangent.normalize();
             let inward = Vec2::new(-along.y, along.x) * inward_sign;
             let notch = Notch {
-                at: exit_point(&boundary, end, -inward).unwrap_or(end - inward * allowance),
+                at: exit_point(boundary, end, -inward).unwrap_or(end - inward * allowance),
                 angle_deg: inward.y.atan2(inward.x).to_degrees(),
             };
             let repeated = found.iter().any(|n| {
@@ -445,7 +449,7 @@ mod tests {
                 .map(|p| p.at)
                 .collect();
             let cut_path = crate::export::drawing::polygon_path(&cut);
-            let found = notches(&t, name, panel, allowance);
+            let found = notches(&t, name, panel, &cut, allowance);
             assert!(!found.is_empty() && found.len() <= 2 * stitched_edges(&t, name));
             for notch in &found {
                 let step = Vec2::from_angle(notch.angle_deg.to_radians()) * (allowance / 2.0);

@@ -5,7 +5,7 @@ use std::fmt::Write;
 use kurbo::{Affine, BezPath, Circle, PathEl, Point, QuadBez, Rect, Shape};
 
 use super::writer::pdf_string;
-use crate::export::drawing::{Item, Shape as ItemShape};
+use crate::export::drawing::{Item, Shape as ItemShape, colour_bytes};
 
 /// Helvetica advance widths (1/1000 em) of the ASCII characters from space to `~`.
 const HELVETICA_WIDTHS: [u16; 95] = [
@@ -244,16 +244,7 @@ fn num(x: f64) -> String {
 
 /// `#rrggbb` as red, green and blue from 0 to 1 (black when it is not such a colour).
 fn rgb(hex: &str) -> [f64; 3] {
-    let channel = |i: usize| {
-        hex.get(1 + 2 * i..3 + 2 * i)
-            .and_then(|h| u8::from_str_radix(h, 16).ok())
-            .map_or(0.0, |v| f64::from(v) / 255.0)
-    };
-    if hex.len() == 7 && hex.starts_with('#') {
-        [channel(0), channel(1), channel(2)]
-    } else {
-        [0.0; 3]
-    }
+    colour_bytes(hex).map_or([0.0; 3], |c| c.map(|v| f64::from(v) / 255.0))
 }
 
 #[cfg(test)]
