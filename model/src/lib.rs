@@ -2,15 +2,12 @@
 //! the stitch graph, written once over burn's run-time `Device` so the same code runs on the CPU
 //! (flex, native and wasm) and on the GPU (wgpu natively, WebGPU in the browser).
 
-pub mod batch;
 pub mod compute;
 
 pub mod confidence_head;
-pub mod dataset;
 pub mod fusion;
 pub mod global_encoder;
 pub mod local_encoder;
-pub mod losses;
 pub mod mask_head;
 pub mod network;
 pub mod normalize;
@@ -19,20 +16,16 @@ pub mod panel_decoder;
 pub mod patch_tensors;
 pub mod patches;
 pub mod placement_head;
+pub mod point_views;
 pub mod predictor;
 pub mod prompt_encoder;
-pub mod prompt_mixing;
 pub mod sinkhorn;
 pub mod sketch_encoder;
 pub mod sketch_strokes;
 pub mod stitch_assignment;
 pub mod stitch_graph;
-pub mod synthetic;
 pub mod text_projector;
 pub mod text_prompts;
-pub mod training;
-pub mod training_set;
-pub mod transplant;
 pub mod weights;
 
 /// The device type every tensor and module of this crate lives on.

@@ -29,5 +29,6 @@ pub use edge::Edge;
 pub use json::FormatError;
 pub use panel::Panel;
 pub use pattern::{Dialect, Pattern};
+pub use rotation::Quaternion;
 pub use stitch::{Stitch, StitchSide};
 pub use stitch_lengths::{StitchMismatch, stitch_mismatches};

@@ -5,15 +5,13 @@
 
 mod instruction;
 mod outline;
-mod placement;
 mod predictor;
 mod scan_cloud;
 
 pub use instruction::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};
-pub use placement::quaternion_to_euler_xyz;
 pub use predictor::{
     PatternPredictor, PredictError, PredictedPattern, RecognizedScan, no_pause,
     prediction_to_pattern,
 };
-pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, network_points, scan_cloud};
+pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};

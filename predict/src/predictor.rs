@@ -6,16 +6,16 @@ use std::fmt;
 use kurbo::Point;
 use model::Device;
 use model::network::PersonalTailorConfig;
+use model::point_views::strided_view;
 use model::predictor::{
     DECISION_THRESHOLD, EncodedScan, Prediction, PredictionError, Predictor, Prompt,
 };
 use pattern::classes::CLASS_SLOTS;
-use pattern::{Panel, Pattern, Stitch, StitchSide};
+use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide};
 use serde_json::json;
 
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
-use crate::placement::quaternion_to_euler_xyz;
-use crate::scan_cloud::{PRESENCE_VIEWS, network_points};
+use crate::scan_cloud::PRESENCE_VIEWS;
 
 /// Why a prediction could not be made.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -143,7 +143,7 @@ impl PatternPredictor {
         let mut kept = None;
         let mut confidences = vec![0.0; model::SLOT_COUNT];
         for view in 0..views {
-            let scan = self.encode(&network_points(cloud, count, view))?;
+            let scan = self.encode(&strided_view(cloud, count, view))?;
             for (sum, c) in confidences
                 .iter_mut()
                 .zip(self.inner.presence(&scan).await?)
@@ -322,6 +322,6 @@ fn edge_map(learned: &Panel, exists: &[bool], target: &Panel) -> Vec<Option<usiz
 /// Places a panel centred on its bounding box so that the box centre lands at `translation`
 /// (cm), rotated by the quaternion `rotation` (the format's `R·p + t`, t being that centre).
 fn place(panel: &mut Panel, rotation: [f32; 4], translation: [f32; 3]) {
-    panel.rotation = quaternion_to_euler_xyz(rotation);
+    panel.rotation = Quaternion::from_xyzw(rotation).to_euler_xyz();
     panel.translation = translation.map(f64::from);
 }

@@ -4,10 +4,9 @@
 
 use std::collections::HashSet;
 
-use model::dataset::euler_xyz_to_quaternion;
-use pattern::Panel;
 use pattern::mask::{CM_PER_PIXEL, MASK_SIZE, MaskFrame, rasterize_in};
 use pattern::metrics::panel_l2;
+use pattern::{Panel, Quaternion};
 use predict::{OutlineSource, PredictedPattern};
 use serde::Serialize;
 
@@ -61,21 +60,6 @@ pub struct Summary {
     pub from_requested_source_pct: f64,
 }
 
-/// The quaternion L2 distance, sign-blind (q and −q are the same rotation).
-fn quaternion_l2(a: [f32; 4], b: [f32; 4]) -> f64 {
-    let norm = a
-        .iter()
-        .map(|v| f64::from(*v).powi(2))
-        .sum::<f64>()
-        .sqrt()
-        .max(1e-12);
-    let a = a.map(|v| f64::from(v) / norm);
-    let b = b.map(f64::from);
-    let minus: f64 = (0..4).map(|i| (a[i] - b[i]).powi(2)).sum();
-    let plus: f64 = (0..4).map(|i| (a[i] + b[i]).powi(2)).sum();
-    minus.min(plus).sqrt()
-}
-
 /// The 3D position of a panel's 2D bounding-box centre.
 fn box_centre_3d(panel: &Panel) -> [f64; 3] {
     panel.point_3d(panel.bounding_box().center())
@@ -113,9 +97,9 @@ impl Tally {
                 self.right_edge_count += 1;
             }
             self.panel_l2 += panel_l2(panel, &t.panel);
-            let truth_rotation = euler_xyz_to_quaternion(t.panel.rotation);
-            self.rotation_l2 +=
-                quaternion_l2(predicted.prediction.rotations[t.slot], truth_rotation);
+            let truth_rotation = Quaternion::from_euler_xyz(t.panel.rotation);
+            self.rotation_l2 += Quaternion::from_xyzw(predicted.prediction.rotations[t.slot])
+                .distance_to(truth_rotation);
             let (p, q) = (box_centre_3d(panel), box_centre_3d(&t.panel));
             self.translation_l2 += (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt();
         }
@@ -200,18 +184,4 @@ pub fn panel_iou(predicted: &PredictedPattern, target: &[TruthPanel]) -> f64 {
         })
         .sum();
     total / slots.len() as f64
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn quaternion_distance_ignores_the_sign() {
-        let q = [0.0, 0.6, 0.0, 0.8];
-        assert!(quaternion_l2(q, [0.0, -0.6, 0.0, -0.8]) < 1e-6);
-        assert!(
-            (quaternion_l2([0.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 0.0]) - 2f64.sqrt()).abs() < 1e-6
-        );
-    }
 }

@@ -5,7 +5,7 @@ use std::fs;
 use std::io;
 use std::path::Path;
 
-use model::training::LossReport;
+use training::train_step::LossReport;
 
 /// Reads one loss term off a report.
 type Term = fn(&LossReport) -> f32;

@@ -16,7 +16,6 @@ use anyhow::{Context, Result};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
 use model::Device;
-use model::dataset::{decode_points, load_example, split_items};
 use model::predictor::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
 use pattern::Pattern;
@@ -27,6 +26,7 @@ use predict::{
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
 use serde_json::{Value, json};
+use training::example_loader::{load_example, read_points, split_items};
 
 use crate::evaluation::{Tally, TruthPanel, panel_iou};
 
@@ -217,8 +217,7 @@ fn sketch_prompt(item: &TestItem) -> Prompt {
 /// network's flat edge indices, and a seeded sketch of each panel.
 fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Result<TestItem> {
     let example = load_example(dir, config)?;
-    let points_file = decode_points(&fs::read(dir.join("points.bin"))?)
-        .with_context(|| format!("{}: bad points.bin", dir.display()))?;
+    let points_file = read_points(dir)?;
     let meta: Value = serde_json::from_str(&fs::read_to_string(dir.join("meta.json"))?)?;
     let pattern = Pattern::from_json(&fs::read_to_string(dir.join("pattern.json"))?)
         .with_context(|| format!("{}: bad pattern.json", dir.display()))?;
@@ -244,7 +243,7 @@ fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Resul
     let outline = example.outline.as_ref();
     let seed = meta["seed"].as_u64().unwrap_or(0);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut random = || model::training_set::uniform(&mut rng);
+    let mut random = || training::training_set::uniform(&mut rng);
     let sketches = (0..model::SLOT_COUNT)
         .map(|slot| {
             let outline = outline?;
@@ -259,9 +258,10 @@ fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Resul
     Ok(TestItem {
         garment_type: meta["type"].as_str().unwrap_or_default().to_string(),
         cloud: points_file
-            .positions
-            .chunks_exact(3)
-            .map(|p| [p[0], p[1], p[2]])
+            .cloud
+            .points
+            .iter()
+            .map(|p| p.to_array())
             .collect(),
         truth,
         presence: example.presence.clone(),

@@ -17,11 +17,13 @@ use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use model::Device;
 use model::network::{PersonalTailor, PersonalTailorConfig};
-use model::prompt_mixing::PromptMixing;
-use model::training::{LossReport, LossWeights, TrainingConfig, adam, compute_losses, train_step};
-use model::training_set::TrainingSet;
 use model::weights::{WeightPrecision, load_weights, weights_to_bytes};
 use serde::{Deserialize, Serialize};
+use training::prompt_mixing::PromptMixing;
+use training::train_step::{
+    LossReport, LossWeights, TrainingConfig, adam, compute_losses, train_step,
+};
+use training::training_set::TrainingSet;
 
 use crate::loss_plot::write_loss_svg;
 
@@ -75,7 +77,7 @@ pub struct Args {
     #[arg(long, default_value_t = 0.3)]
     auto_share: f32,
     /// Share of training examples given a part transplant first: sleeves, hood, waistband or
-    /// the whole top taken off, or put on from another garment (see `model::transplant`).
+    /// the whole top taken off, or put on from another garment (see `training::transplant`).
     #[arg(long, default_value_t = 0.0)]
     transplant_share: f32,
     /// Write f32 weights instead of f16.

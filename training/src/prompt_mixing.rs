@@ -6,10 +6,10 @@
 
 use burn::config::Config;
 
-use crate::SLOT_COUNT;
 use crate::batch::{ExampleOutline, TrainingExample};
-use crate::sketch_encoder::STROKE_STEP;
-use crate::sketch_strokes::{
+use model::SLOT_COUNT;
+use model::sketch_encoder::STROKE_STEP;
+use model::sketch_strokes::{
     SKETCH_STEPS, jitter_polyline, outline_polyline, strokes_from_polyline,
 };
 
@@ -177,8 +177,8 @@ fn prompted(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::PersonalTailorConfig;
     use crate::synthetic::synthetic_examples;
+    use model::network::PersonalTailorConfig;
 
     fn counter(values: Vec<f32>) -> impl FnMut() -> f32 {
         let mut i = 0;

@@ -13,9 +13,9 @@
 //! Every training garment is draped on the same body in the same pose, so parts of two garments
 //! put together in scan coordinates sit where they would be worn.
 
-use crate::SLOT_COUNT;
 use crate::batch::{ExampleOutline, TrainingExample};
-use crate::normalize::FRAME_SCALE_CM;
+use model::SLOT_COUNT;
+use model::normalize::FRAME_SCALE_CM;
 
 /// Where an example's cloud sits in scan coordinates and which slot each point belongs to.
 #[derive(Clone, Debug, PartialEq)]
@@ -234,8 +234,8 @@ fn combined_outline(parts: &[Part], owner: &[Option<usize>]) -> Option<ExampleOu
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::network::PersonalTailorConfig;
     use crate::synthetic::synthetic_examples;
+    use model::network::PersonalTailorConfig;
 
     const SLEEVES: PartGroup = PART_GROUPS[0];
     const TOP: PartGroup = PART_GROUPS[2];

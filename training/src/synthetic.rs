@@ -2,10 +2,10 @@
 //! one per present slot at a slot-specific place, with rectangular panels whose size, placement
 //! and stitches follow from the slot, so a network can learn them from a handful of examples.
 
-use crate::SLOT_COUNT;
 use crate::batch::{ExampleOutline, TrainingExample};
-use crate::network::PersonalTailorConfig;
-use crate::sketch_encoder::STROKE_STEP;
+use model::SLOT_COUNT;
+use model::network::PersonalTailorConfig;
+use model::sketch_encoder::STROKE_STEP;
 
 /// Stroke steps of each synthetic sketch.
 pub const SKETCH_STEPS: usize = 8;

@@ -10,7 +10,7 @@ use crate::batch::Batch;
 use crate::losses::{
     association_loss, confidence_loss, mask_loss, outline_loss, placement_loss, stitch_loss,
 };
-use crate::network::{PersonalTailor, PersonalTailorConfig};
+use model::network::{PersonalTailor, PersonalTailorConfig};
 
 /// The weight of each loss in the total.
 #[derive(Config, Debug)]

@@ -6,14 +6,14 @@ use std::path::{Path, PathBuf};
 
 use burn::tensor::Device;
 use model::SLOT_COUNT;
-use model::batch::Batch;
-use model::dataset::{
-    LoadError, decode_points, load_example, load_point_origins, load_split, resample_points,
-    split_items,
-};
 use model::network::PersonalTailorConfig;
 use model::normalize::{FRAME_SCALE_CM, Normalization};
-use model::transplant::{PART_GROUPS, take_off};
+use training::batch::Batch;
+use training::example_loader::{
+    LoadError, flat_positions, load_example, load_point_origins, load_split, read_points,
+    resample_points, split_items,
+};
+use training::transplant::{PART_GROUPS, take_off};
 
 fn item(garment: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -36,8 +36,8 @@ fn a_tee_loads_with_the_configured_shapes() {
         .chunks_exact(3)
         .map(|p| (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt())
         .fold(0.0f32, f32::max);
-    let bytes = std::fs::read(item("tee").join("points.bin")).unwrap();
-    let cloud = resample_points(&decode_points(&bytes).unwrap().positions, config.points);
+    let points = read_points(&item("tee")).unwrap();
+    let cloud = resample_points(&flat_positions(&points), config.points);
     let centre = Normalization::fit(&cloud).centre;
     let radius_cm = cloud
         .chunks_exact(3)
@@ -179,9 +179,8 @@ fn translations_are_the_bounding_box_centres_in_3d() {
     let config = PersonalTailorConfig::tiny();
     for (garment, slot, centre) in expected {
         let example = load_example(&item(garment), &config).unwrap();
-        let bytes = std::fs::read(item(garment).join("points.bin")).unwrap();
-        let points = decode_points(&bytes).unwrap();
-        let cloud = resample_points(&points.positions, config.points);
+        let points = read_points(&item(garment)).unwrap();
+        let cloud = resample_points(&flat_positions(&points), config.points);
         let normalization = Normalization::fit(&cloud);
         let t = &example.translations[slot * 3..slot * 3 + 3];
         let back = normalization.point_to_scan([t[0], t[1], t[2]]);

@@ -3,14 +3,14 @@
 
 use burn::tensor::{Device, Int, Tensor, TensorData};
 
-use crate::SLOT_COUNT;
-use crate::network::PersonalTailorConfig;
-use crate::patch_tensors::PatchTensors;
-use crate::patches::PatchIndices;
-use crate::prompt_encoder::PromptBatch;
-use crate::sketch_encoder::STROKE_STEP;
-use crate::stitch_graph::PanelEdges;
-use crate::text_prompts::{TEXT_EMBEDDING_DIM, TextPromptTable};
+use model::SLOT_COUNT;
+use model::network::PersonalTailorConfig;
+use model::patch_tensors::PatchTensors;
+use model::patches::PatchIndices;
+use model::prompt_encoder::PromptBatch;
+use model::sketch_encoder::STROKE_STEP;
+use model::stitch_graph::PanelEdges;
+use model::text_prompts::{TEXT_EMBEDDING_DIM, TextPromptTable};
 
 /// One garment's training example on the CPU. Per-slot arrays are slot-major, `S` = 23.
 #[derive(Clone, Debug, PartialEq)]

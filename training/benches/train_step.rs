@@ -9,11 +9,11 @@ use std::time::Instant;
 
 use burn::tensor::Device;
 use futures_executor::block_on;
-use model::batch::Batch;
 use model::network::PersonalTailorConfig;
 use model::predictor::{Predictor, Prompt};
-use model::synthetic::synthetic_examples;
-use model::training::{TrainingConfig, adam, train_step};
+use training::batch::Batch;
+use training::synthetic::synthetic_examples;
+use training::train_step::{TrainingConfig, adam, train_step};
 
 fn setting(name: &str, default: usize) -> usize {
     std::env::var(name)

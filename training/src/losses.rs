@@ -5,9 +5,9 @@
 use burn::tensor::Tensor;
 use burn::tensor::activation::{log_sigmoid, sigmoid};
 
-use crate::outline_head::Outline;
-use crate::placement_head::Placement;
-use crate::sinkhorn::Association;
+use model::outline_head::Outline;
+use model::placement_head::Placement;
+use model::sinkhorn::Association;
 
 /// Elementwise binary cross-entropy of `logits` against `targets` in `[0, 1]`.
 pub fn binary_cross_entropy_with_logits<const D: usize>(

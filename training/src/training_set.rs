@@ -11,10 +11,10 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
 use crate::batch::{Batch, TrainingExample};
-use crate::dataset::{LoadError, load_example, load_point_origins, split_items};
-use crate::network::PersonalTailorConfig;
+use crate::example_loader::{LoadError, load_example, load_point_origins, split_items};
 use crate::prompt_mixing::PromptMixing;
 use crate::transplant::{PART_GROUPS, PointOrigins, put_on, take_off};
+use model::network::PersonalTailorConfig;
 
 /// Points kept per example in memory; each batch draws `config.points` of them.
 pub const STORED_POINTS: usize = 4096;
@@ -168,7 +168,7 @@ impl TrainingSet {
             .iter()
             .map(|e| {
                 let mut example = e.clone();
-                example.points = crate::dataset::resample_points(&e.points, config.points);
+                example.points = crate::example_loader::resample_points(&e.points, config.points);
                 if ask_all {
                     example.active = vec![true; example.active.len()];
                 }
@@ -185,7 +185,7 @@ impl TrainingSet {
 fn random_subset(points: &[f32], count: usize, rng: &mut ChaCha8Rng) -> Vec<f32> {
     let total = points.len() / 3;
     if total <= count {
-        return crate::dataset::resample_points(points, count);
+        return crate::example_loader::resample_points(points, count);
     }
     let mut order: Vec<usize> = (0..total).collect();
     for i in 0..count {
