@@ -9,7 +9,7 @@ use std::ops::Range;
 
 use pattern::classes::slot_display_name;
 
-use crate::garment::{garment_display_name, slot_popularity};
+use crate::garment_types::{garment_display_name, slot_popularity};
 use crate::instruction::Instruction;
 use crate::operation::SlotOperation;
 use crate::vocabulary::{Meaning, Modifier, Part, Polarity, longest_match};
@@ -212,7 +212,7 @@ impl Interpretation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::garment::garment_slots;
+    use crate::garment_types::garment_slots;
     use crate::instruction::SlotState;
     use SlotOperation::{Add, Garment, Remove};
 
@@ -369,7 +369,7 @@ mod tests {
 
     #[test]
     fn every_garment_type_and_readable_name_is_understood() {
-        for (name, readable) in crate::garment::GARMENT_NAMES {
+        for (name, readable) in crate::garment_types::GARMENT_NAMES {
             for phrase in readable
                 .iter()
                 .copied()

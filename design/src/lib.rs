@@ -2,13 +2,14 @@
 
 pub mod document;
 pub mod edit;
-pub mod garment;
+pub mod garment_types;
 pub mod history;
 pub mod instruction;
 pub mod interpret;
 pub mod limits;
 pub mod link;
 pub mod operation;
+pub mod slotted_pattern;
 mod vocabulary;
 mod words;
 
@@ -19,3 +20,4 @@ pub use instruction::{Instruction, SlotState};
 pub use interpret::{Interpretation, interpret};
 pub use link::{LinkError, decode, encode};
 pub use operation::SlotOperation;
+pub use slotted_pattern::SlottedPattern;

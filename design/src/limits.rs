@@ -8,7 +8,7 @@ use pattern::{Curve, Panel, Pattern};
 
 use crate::document::{DESIGN_VERSION, Design};
 use crate::edit::Edit;
-use crate::garment::garment_slots;
+use crate::garment_types::garment_slots;
 use crate::instruction::{Instruction, SlotState};
 use crate::operation::SlotOperation;
 

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::garment::garment_slots;
+use crate::garment_types::garment_slots;
 use crate::instruction::Instruction;
 
 /// A change of the slots, as interpreted from a prompt.

@@ -6,7 +6,7 @@ use std::sync::OnceLock;
 use pattern::classes::{PANEL_CLASS_COUNT, slot_display_name};
 use pattern::templates::GARMENT_TYPES;
 
-use crate::garment::GARMENT_NAMES;
+use crate::garment_types::GARMENT_NAMES;
 use crate::words::words;
 
 /// The longest phrase in the vocabulary, in words.

@@ -5,8 +5,8 @@ use pattern::Pattern;
 use crate::body::Body;
 use crate::checks::{Quality, QualityLimits, Rejection};
 use crate::cloth::Cloth;
-use crate::garment::{GarmentError, build_cloth};
 use crate::solver::{SimParams, SimStats, Simulation};
+use crate::unsewn_cloth::{GarmentError, build_cloth};
 
 /// Settings of a drape.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -8,7 +8,6 @@ pub mod cloud;
 pub mod constraints;
 pub mod dataset;
 pub mod drape;
-pub mod garment;
 pub mod glb;
 pub mod masks_file;
 pub mod mesh;
@@ -20,6 +19,7 @@ pub mod scan;
 pub mod sdf;
 pub mod solver;
 pub mod triangulate;
+pub mod unsewn_cloth;
 pub mod vec3;
 
 pub use body::{Body, BodyPose};

@@ -7,17 +7,16 @@ pub mod compute;
 pub mod confidence_head;
 pub mod fusion;
 pub mod global_encoder;
+pub mod inference;
 pub mod local_encoder;
 pub mod mask_head;
 pub mod network;
-pub mod normalize;
 pub mod outline_head;
 pub mod panel_decoder;
 pub mod patch_tensors;
 pub mod patches;
 pub mod placement_head;
 pub mod point_views;
-pub mod predictor;
 pub mod prompt_encoder;
 pub mod sinkhorn;
 pub mod sketch_encoder;
@@ -26,6 +25,7 @@ pub mod stitch_assignment;
 pub mod stitch_graph;
 pub mod text_projector;
 pub mod text_prompts;
+pub mod unit_frame;
 pub mod weights;
 
 /// The device type every tensor and module of this crate lives on.

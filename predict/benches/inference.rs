@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use futures_executor::block_on;
 use model::Device;
-use model::predictor::{Prompt, SlotPrompt};
+use model::inference::{Prompt, SlotPrompt};
 use predict::{PatternPredictor, no_pause, scan_cloud};
 use scan_import::read_scan;
 

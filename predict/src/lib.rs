@@ -3,15 +3,24 @@
 //! its predicted rotation and translation, with the predicted stitches between their edges.
 //! [`PatternPredictor`] is the inference API the command line and the web app share.
 
-mod instruction;
+mod instruction_prompt;
 mod outline;
-mod predictor;
+mod pattern_predictor;
 mod scan_cloud;
 
-pub use instruction::instruction_prompt;
+pub use instruction_prompt::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};
-pub use predictor::{
+pub use pattern_predictor::{
     PatternPredictor, PredictError, PredictedPattern, RecognizedScan, no_pause,
     prediction_to_pattern,
 };
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
+
+/// The device the network runs on (flex on the CPU, wgpu/WebGPU on the GPU).
+pub use model::Device;
+/// Choosing and testing the compute device at start-up.
+pub use model::compute;
+/// A scan after the network's encoders; every edit decodes it again.
+pub use model::inference::EncodedScan;
+/// A drawn silhouette as the network's stroke sequence.
+pub use model::sketch_strokes::strokes_from_polyline;

@@ -13,7 +13,7 @@ mod document;
 mod error;
 mod extensions;
 mod frame;
-mod garment;
+mod garment_check;
 mod limits;
 mod mesh;
 mod read;

@@ -6,7 +6,7 @@ use crate::container::split;
 use crate::document::parse;
 use crate::error::{ImportError, Measure};
 use crate::frame::to_model_frame;
-use crate::garment::{check_counts, check_shape};
+use crate::garment_check::{check_counts, check_shape};
 use crate::limits::MAX_FILE_BYTES;
 use crate::mesh::ScanMesh;
 

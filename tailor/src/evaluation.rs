@@ -98,7 +98,7 @@ impl Tally {
             }
             self.panel_l2 += panel_l2(panel, &t.panel);
             let truth_rotation = Quaternion::from_euler_xyz(t.panel.rotation);
-            self.rotation_l2 += Quaternion::from_xyzw(predicted.prediction.rotations[t.slot])
+            self.rotation_l2 += Quaternion::from_xyzw(predicted.output.rotations[t.slot])
                 .distance_to(truth_rotation);
             let (p, q) = (box_centre_3d(panel), box_centre_3d(&t.panel));
             self.translation_l2 += (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt();
@@ -107,7 +107,7 @@ impl Tally {
         let truth_set: HashSet<(usize, usize)> =
             true_stitches.iter().map(|&(a, b)| key(a, b)).collect();
         let predicted_set: HashSet<(usize, usize)> = predicted
-            .prediction
+            .output
             .stitches
             .iter()
             .map(|s| key(s.first, s.second))
@@ -139,13 +139,13 @@ impl Tally {
 /// predicted panel's mask (fill above one half) with the target garment's panel rasterized in
 /// the same frame; a slot only one side has scores 0.
 pub fn panel_iou(predicted: &PredictedPattern, target: &[TruthPanel]) -> f64 {
-    let side = predicted.prediction.mask_size;
+    let side = predicted.output.mask_size;
     let frame = MaskFrame {
         height: side,
         width: side,
         cm_per_pixel: CM_PER_PIXEL * MASK_SIZE as f64 / side as f64,
     };
-    let per_mask = predicted.prediction.mask_channels * side * side;
+    let per_mask = predicted.output.mask_channels * side * side;
     let mut slots: Vec<usize> = predicted
         .panel_slots
         .iter()
@@ -173,7 +173,7 @@ pub fn panel_iou(predicted: &PredictedPattern, target: &[TruthPanel]) -> f64 {
                 *v -= centre;
             }
             let truth = rasterize_in(&centred, frame);
-            let fill = &predicted.prediction.masks[slot * per_mask..slot * per_mask + side * side];
+            let fill = &predicted.output.masks[slot * per_mask..slot * per_mask + side * side];
             let (mut both, mut either) = (0usize, 0usize);
             for (p, t) in fill.iter().zip(&truth.fill) {
                 let (a, b) = (*p > 0.5, *t > 0.5);

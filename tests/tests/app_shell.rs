@@ -2,7 +2,7 @@
 
 use e2e::page::{heading, wait_for_compute_status, wait_for_service_worker};
 use e2e::{Browser, ComputeMode, StaticServer, dist_dir};
-use model::compute::reference_checksum;
+use predict::compute::reference_checksum;
 use std::net::TcpStream;
 
 fn assert_correct_result(checksum: Option<f64>) {

@@ -111,7 +111,7 @@ async fn toggling_the_sleeves_off_removes_them_and_undo_restores(mode: ComputeMo
 
 /// The slots a garment type uses, sorted.
 fn garment_slots(garment: &str) -> Vec<usize> {
-    let active = design::garment::garment_slots(garment).unwrap();
+    let active = design::garment_types::garment_slots(garment).unwrap();
     (0..active.len()).filter(|&s| active[s]).collect()
 }
 

@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use burn::tensor::Device;
 use futures_executor::block_on;
+use model::inference::{Predictor, Prompt};
 use model::network::PersonalTailorConfig;
-use model::predictor::{Predictor, Prompt};
 use training::batch::Batch;
 use training::synthetic::synthetic_examples;
 use training::train_step::{TrainingConfig, adam, train_step};

@@ -35,8 +35,8 @@ use drape::points_file::{self, LabelledCloud, NO_SLOT};
 use kurbo::Point;
 use model::SLOT_COUNT;
 use model::network::PersonalTailorConfig;
-use model::normalize::Normalization;
 use model::point_views::{strided_index, strided_view};
+use model::unit_frame::Normalization;
 use pattern::{Curve, Panel, Pattern, Quaternion};
 use serde_json::Value;
 

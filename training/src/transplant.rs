@@ -15,7 +15,7 @@
 
 use crate::batch::{ExampleOutline, TrainingExample};
 use model::SLOT_COUNT;
-use model::normalize::FRAME_SCALE_CM;
+use model::unit_frame::FRAME_SCALE_CM;
 
 /// Where an example's cloud sits in scan coordinates and which slot each point belongs to.
 #[derive(Clone, Debug, PartialEq)]

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use burn::tensor::Device;
 use model::SLOT_COUNT;
 use model::network::PersonalTailorConfig;
-use model::normalize::{FRAME_SCALE_CM, Normalization};
+use model::unit_frame::{FRAME_SCALE_CM, Normalization};
 use training::batch::Batch;
 use training::example_loader::{
     LoadError, flat_positions, load_example, load_point_origins, load_split, read_points,

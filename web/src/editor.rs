@@ -3,21 +3,21 @@
 use std::rc::Rc;
 use std::sync::Arc;
 
-use design::{Design, Edit, Instruction};
+use design::{Design, Edit, Instruction, SlottedPattern};
 use leptos::ev;
 use leptos::prelude::*;
-use model::Device;
-use pattern::classes::{CLASS_SLOTS, PANEL_CLASS_COUNT};
+use pattern::classes::PANEL_CLASS_COUNT;
 use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
+use predict::{Device, EncodedScan, PredictedPattern};
 
 use crate::browser::yield_to_browser;
 use crate::export_buttons::{ExportButtons, ExportSettings};
 use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
 use crate::pattern_view::PatternView;
-use crate::placement::placed_outlines;
-use crate::prediction::{EncodedScan, Network, Prediction, network, network_loaded};
+use crate::placed_outlines::placed_outlines;
+use crate::prediction::{Network, network, network_loaded};
 use crate::progress::{Progress, ScanStatus, Step};
 use crate::prompt_box::PromptBox;
 use crate::scan_open::{OpenedScan, open_scan};
@@ -37,7 +37,7 @@ struct Editing {
 }
 
 impl Editing {
-    fn new(scan: &OpenedScan, prediction: Prediction) -> Editing {
+    fn new(scan: &OpenedScan, prediction: PredictedPattern) -> Editing {
         let mut active = [false; PANEL_CLASS_COUNT];
         for &(_, slot) in &prediction.panel_slots {
             if let Some(on) = active.get_mut(slot) {
@@ -56,17 +56,7 @@ impl Editing {
 
     /// A design opened from a link: its panels are named by their class slot.
     fn restored(design: Design) -> Editing {
-        let panel_slots = design
-            .pattern
-            .panels
-            .keys()
-            .filter_map(|name| {
-                CLASS_SLOTS
-                    .iter()
-                    .position(|(key, _)| key == name)
-                    .map(|slot| (name.clone(), slot))
-            })
-            .collect();
+        let panel_slots = SlottedPattern::named_by_slot(design.pattern.clone()).panel_slots;
         Editing {
             design,
             panel_slots,
@@ -74,9 +64,9 @@ impl Editing {
     }
 
     /// The pattern as the current instruction shows it.
-    fn shown(&self) -> Prediction {
+    fn shown(&self) -> SlottedPattern {
         let instruction = self.design.instruction();
-        let predicted = Prediction {
+        let predicted = SlottedPattern {
             pattern: self.design.pattern.clone(),
             panel_slots: self.panel_slots.clone(),
         };
@@ -106,7 +96,7 @@ async fn load(
 ) -> Result<
     (
         OpenedScan,
-        Result<(Rc<Network>, EncodedScan, Prediction), String>,
+        Result<(Rc<Network>, Rc<EncodedScan>, PredictedPattern), String>,
     ),
     String,
 > {
@@ -144,7 +134,7 @@ pub fn Editor() -> impl IntoView {
     let sketch_slot = RwSignal::new(0usize);
     let opening = StoredValue::new(0u64);
     let startup = use_context::<RwSignal<Startup>>();
-    let encoded = StoredValue::new_local(None::<(Rc<Network>, EncodedScan)>);
+    let encoded = StoredValue::new_local(None::<(Rc<Network>, Rc<EncodedScan>)>);
     let decoding = StoredValue::new(0u64);
     let link = RwSignal::new(String::new());
     let written = StoredValue::new(None::<String>);

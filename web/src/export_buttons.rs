@@ -1,6 +1,7 @@
 //! The export buttons: the shown pattern as SVG, JSON, DXF-AAMA, DXF-ASTM, a tiled PDF on A4 or
 //! Letter, or a PNG picture at the resolution chosen beside its button.
 
+use design::SlottedPattern;
 use leptos::prelude::*;
 use pattern::Pattern;
 use pattern::export::dxf::{AstmOptions, to_astm_dxf, to_dxf};
@@ -10,7 +11,6 @@ use pattern::export::svg::{SvgOptions, to_svg};
 
 use crate::download::download;
 use crate::message::Message;
-use crate::prediction::Prediction;
 use crate::units::Units;
 
 /// One kind of file the editor exports.
@@ -160,7 +160,7 @@ impl ExportFormat {
 /// `settings` takes its resolution from).
 #[component]
 pub fn ExportButtons(
-    shown: Signal<Option<Prediction>>,
+    shown: Signal<Option<SlottedPattern>>,
     settings: Signal<ExportSettings>,
     png_dpi: RwSignal<f64>,
     stem: Signal<String>,

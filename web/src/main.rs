@@ -13,7 +13,7 @@ mod orbit;
 mod palette;
 mod pattern_sheet;
 mod pattern_view;
-mod placement;
+mod placed_outlines;
 mod prediction;
 mod progress;
 mod prompt_box;

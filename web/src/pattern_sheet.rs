@@ -68,7 +68,7 @@ pub struct Sheet {
 }
 
 /// Lays out `pattern` with a seam allowance of `seam_allowance_cm` (0 for none); `slot_of` names
-/// each panel's slot. Every edge must name existing vertices ([`crate::prediction::Prediction::shown`]).
+/// each panel's slot. Every edge must name existing vertices ([`design::SlottedPattern::shown`]).
 pub fn build_sheet(
     pattern: &Pattern,
     slot_of: impl Fn(&str) -> Option<usize>,

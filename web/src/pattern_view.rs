@@ -1,6 +1,7 @@
 //! The SVG pattern editor: the panels laid out and named, stitched edges numbered and coloured
 //! alike on both sides, edge lengths on hover, zoom and pan, selection, units and seam allowance.
 
+use design::SlottedPattern;
 use kurbo::Rect;
 use leptos::prelude::*;
 use pattern::classes::slot_display_name;
@@ -9,7 +10,6 @@ use wasm_bindgen::JsCast;
 
 use crate::palette::slot_colour;
 use crate::pattern_sheet::{Sheet, SheetEdge, SheetPanel, build_sheet};
-use crate::prediction::Prediction;
 use crate::units::Units;
 
 /// Zoom step of the buttons and of one wheel notch (100 units).
@@ -31,7 +31,7 @@ struct Press {
 /// and `seam` the unit and seam-allowance switches.
 #[component]
 pub fn PatternView(
-    shown: Signal<Option<Prediction>>,
+    shown: Signal<Option<SlottedPattern>>,
     selected: RwSignal<Option<String>>,
     units: RwSignal<Units>,
     seam: RwSignal<bool>,
@@ -288,7 +288,7 @@ fn draw_edge(
 /// The selected panel: its name, slot and size.
 #[component]
 fn PanelInfo(
-    shown: Signal<Option<Prediction>>,
+    shown: Signal<Option<SlottedPattern>>,
     selected: RwSignal<Option<String>>,
 ) -> impl IntoView {
     move || {

@@ -9,7 +9,7 @@ use wasm_bindgen::JsCast;
 
 use crate::orbit::{Framing, Orbit};
 use crate::palette::slot_colour;
-use crate::placement::PlacedOutline;
+use crate::placed_outlines::PlacedOutline;
 
 /// Shades of the points, far to near.
 const DEPTH_SHADES: [&str; 6] = [

@@ -3,8 +3,8 @@
 use design::Edit;
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use model::sketch_strokes::strokes_from_polyline;
 use pattern::classes::{PANEL_CLASS_COUNT, slot_display_name};
+use predict::strokes_from_polyline;
 use wasm_bindgen::JsCast;
 
 /// The canvas's drawing size in pixels (it is square).

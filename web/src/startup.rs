@@ -1,7 +1,9 @@
 //! Start-up: choose the compute device and prove it with the self-test.
 
 use crate::adapter_info::webgpu_adapter_description;
-use model::compute::{ComputeBackend, ComputeDevice, SelfTestReport, run_self_test, select_device};
+use predict::compute::{
+    ComputeBackend, ComputeDevice, SelfTestReport, run_self_test, select_device,
+};
 use std::fmt;
 
 /// Where start-up stands, as the status line shows it.
@@ -133,7 +135,7 @@ async fn test_device(device: ComputeDevice) -> Result<Startup, (ComputeBackend, 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use model::compute::reference_checksum;
+    use predict::compute::reference_checksum;
     use wasm_bindgen_test::*;
 
     wasm_bindgen_test_configure!(run_in_browser);

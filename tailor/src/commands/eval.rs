@@ -16,7 +16,7 @@ use anyhow::{Context, Result};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
 use model::Device;
-use model::predictor::{Prompt, SlotPrompt};
+use model::inference::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
 use pattern::Pattern;
 use predict::{
@@ -105,7 +105,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 ("no_instruction", uninstructed(&recognized, args.baseline)),
             ];
             for (name, prompt) in &prompts {
-                let prediction = block_on(predictor.predict(&recognized.scan, prompt))?.prediction;
+                let prediction = block_on(predictor.predict(&recognized.scan, prompt))?.output;
                 for (source_name, source) in [
                     ("mask", OutlineSource::Mask),
                     ("learned", OutlineSource::Learned),

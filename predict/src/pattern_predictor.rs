@@ -5,11 +5,11 @@ use std::fmt;
 
 use kurbo::Point;
 use model::Device;
+use model::inference::{
+    DECISION_THRESHOLD, EncodedScan, NetworkOutput, PredictionError, Predictor, Prompt,
+};
 use model::network::PersonalTailorConfig;
 use model::point_views::strided_view;
-use model::predictor::{
-    DECISION_THRESHOLD, EncodedScan, Prediction, PredictionError, Predictor, Prompt,
-};
 use pattern::classes::CLASS_SLOTS;
 use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide};
 use serde_json::json;
@@ -48,7 +48,7 @@ pub struct PredictedPattern {
     /// The presence confidence of every slot.
     pub confidences: Vec<f32>,
     /// The network's raw output.
-    pub prediction: Prediction,
+    pub output: NetworkOutput,
 }
 
 /// A scan encoded for editing, with the network's vote on which panels it has.
@@ -184,7 +184,7 @@ impl PatternPredictor {
 /// whose outline (from `source`, falling back to the other source) exists, placed by its rotation and translation, with the predicted stitches between edges
 /// that both exist.
 pub fn prediction_to_pattern(
-    prediction: Prediction,
+    prediction: NetworkOutput,
     prompt: &Prompt,
     source: OutlineSource,
 ) -> PredictedPattern {
@@ -279,7 +279,7 @@ pub fn prediction_to_pattern(
         panel_slots,
         outline_sources,
         confidences: prediction.confidences.clone(),
-        prediction,
+        output: prediction,
     }
 }
 

@@ -1,7 +1,7 @@
 //! A design's instruction (the editor's slot states) as the network's prompt.
 
 use design::{Instruction, SlotState};
-use model::predictor::{Prompt, SlotPrompt};
+use model::inference::{Prompt, SlotPrompt};
 
 /// The network's prompt for `instruction`: off slots inactive, text slots by their text
 /// prompt, sketched slots by their strokes.

@@ -9,7 +9,6 @@ use burn::tensor::{Device, Tensor, TensorData};
 
 use crate::SLOT_COUNT;
 use crate::network::{PersonalTailor, PersonalTailorConfig, SceneEncoding};
-use crate::normalize::Normalization;
 use crate::patch_tensors::PatchTensors;
 use crate::patches::PatchIndices;
 use crate::prompt_encoder::PromptBatch;
@@ -17,6 +16,7 @@ use crate::sketch_encoder::STROKE_STEP;
 use crate::stitch_assignment::{Stitch, assign_stitches};
 use crate::stitch_graph::PanelEdges;
 use crate::text_prompts::{TEXT_EMBEDDING_DIM, TextPromptTable};
+use crate::unit_frame::Normalization;
 use crate::weights::{WeightsError, load_weights};
 
 /// Probability above which a panel or an edge counts as predicted.
@@ -106,9 +106,9 @@ pub struct PredictedOutlines {
     pub edge_probabilities: Vec<f32>,
 }
 
-/// A decoded pattern, on the CPU.
+/// The network's raw output for one scan and prompt, on the CPU (predict turns it into a pattern).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Prediction {
+pub struct NetworkOutput {
     /// Presence confidence of each slot.
     pub confidences: Vec<f32>,
     /// Rotation of each slot's panel (unit quaternion `[x, y, z, w]`).
@@ -265,7 +265,7 @@ impl Predictor {
         &self,
         scan: &EncodedScan,
         prompt: &Prompt,
-    ) -> Result<Prediction, PredictionError> {
+    ) -> Result<NetworkOutput, PredictionError> {
         let prompts = self.prompt_batch(prompt)?;
         let features = self.model.prompt_features(&prompts);
         let slots = self
@@ -277,7 +277,7 @@ impl Predictor {
         let translations = read(slots.placement.translation.clone().flatten(0, 2)).await?;
         let masks = read(sigmoid(self.model.masks(slots.features)).flatten(0, 4)).await?;
         let n = &scan.normalization;
-        let mut prediction = Prediction {
+        let mut prediction = NetworkOutput {
             confidences,
             rotations: rotations
                 .chunks_exact(4)
