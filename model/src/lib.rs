@@ -31,5 +31,5 @@ pub mod weights;
 /// The device type every tensor and module of this crate lives on.
 pub use burn::tensor::Device;
 
-/// Number of panel class slots, one per class of NeuralTailor's class file, in its order.
-pub const SLOT_COUNT: usize = 23;
+/// Number of panel class slots: one per panel class of the pattern crate, in its order.
+pub const SLOT_COUNT: usize = pattern::classes::PANEL_CLASS_COUNT;

@@ -12,7 +12,7 @@ fn tailor(args: &[&str]) -> Output {
 
 /// The model crate's two-garment fixture dataset, copied with both garments in every split.
 fn fixture(dir: &Path) -> PathBuf {
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../model/tests/fixtures/dataset");
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../training/tests/fixtures/dataset");
     let data = dir.join("dataset");
     for item in ["tee/00000", "skirt_2_panels/00000"] {
         std::fs::create_dir_all(data.join(item)).unwrap();

@@ -1,7 +1,7 @@
 //! Times one training step (forward, backward, Adam update) and the inference paths (full
 //! prediction, decoder-only edit) on flex, for sizing the full training run.
 //!
-//! `cargo bench -p model --bench train_step`; sizes through the environment: `BATCH` (8),
+//! `cargo bench -p training --bench train_step`; sizes through the environment: `BATCH` (8),
 //! `POINTS` (2048), `PATCHES` (64), `PATCH_SIZE` (32), `D_MODEL` (128), `LAYERS` (2, for the
 //! encoder and the decoder each), `MASK` (64), `STEPS` (5 timed steps after one warm-up).
 

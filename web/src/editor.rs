@@ -3,15 +3,15 @@
 use std::rc::Rc;
 use std::sync::Arc;
 
-use design::{Design, Edit, Instruction, SlottedPattern};
+use design::{Edit, Instruction};
 use leptos::ev;
 use leptos::prelude::*;
-use pattern::classes::PANEL_CLASS_COUNT;
 use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
 use predict::{Device, EncodedScan, PredictedPattern};
 
 use crate::browser::yield_to_browser;
+use crate::editor_state::EditorState;
 use crate::export_buttons::{ExportButtons, ExportSettings};
 use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
@@ -20,59 +20,13 @@ use crate::placed_outlines::placed_outlines;
 use crate::prediction::{Network, network, network_loaded};
 use crate::progress::{Progress, ScanStatus, Step};
 use crate::prompt_box::PromptBox;
-use crate::scan_open::{OpenedScan, open_scan};
-use crate::scan_opener::{ScanOpener, ScanSource};
+use crate::scan_source::{OpenedScan, ScanOpener, ScanSource, open_scan};
 use crate::scan_view::ScanView;
 use crate::share_link::{ShareLink, design_fragment, open_fragment, share};
 use crate::sketch_pad::SketchPad;
 use crate::slot_toggles::SlotToggles;
 use crate::startup::Startup;
 use crate::units::Units;
-
-/// The design being edited, with each panel's slot.
-#[derive(Clone, Debug, PartialEq)]
-struct Editing {
-    design: Design,
-    panel_slots: Vec<(String, usize)>,
-}
-
-impl Editing {
-    fn new(scan: &OpenedScan, prediction: PredictedPattern) -> Editing {
-        let mut active = [false; PANEL_CLASS_COUNT];
-        for &(_, slot) in &prediction.panel_slots {
-            if let Some(on) = active.get_mut(slot) {
-                *on = true;
-            }
-        }
-        Editing {
-            design: Design::new(
-                scan.name.clone(),
-                Instruction::from_active(&active),
-                prediction.pattern,
-            ),
-            panel_slots: prediction.panel_slots,
-        }
-    }
-
-    /// A design opened from a link: its panels are named by their class slot.
-    fn restored(design: Design) -> Editing {
-        let panel_slots = SlottedPattern::named_by_slot(design.pattern.clone()).panel_slots;
-        Editing {
-            design,
-            panel_slots,
-        }
-    }
-
-    /// The pattern as the current instruction shows it.
-    fn shown(&self) -> SlottedPattern {
-        let instruction = self.design.instruction();
-        let predicted = SlottedPattern {
-            pattern: self.design.pattern.clone(),
-            panel_slots: self.panel_slots.clone(),
-        };
-        predicted.shown(|slot| instruction.slots.get(slot).is_some_and(|s| s.is_on()))
-    }
-}
 
 /// The device chosen at start-up, once it is ready (waiting for it while it is tested).
 async fn start_up_device(startup: Option<RwSignal<Startup>>) -> Result<Device, String> {
@@ -128,51 +82,44 @@ predict anew.";
 pub fn Editor() -> impl IntoView {
     let progress = RwSignal::new(Progress::Idle);
     let message = RwSignal::new(None::<Message>);
-    let scan = RwSignal::new(None::<OpenedScan>);
-    let editing = RwSignal::new(None::<Editing>);
+    let state = RwSignal::new_local(EditorState::default());
     let selected = RwSignal::new(None::<String>);
     let sketch_slot = RwSignal::new(0usize);
-    let opening = StoredValue::new(0u64);
     let startup = use_context::<RwSignal<Startup>>();
-    let encoded = StoredValue::new_local(None::<(Rc<Network>, Rc<EncodedScan>)>);
-    let decoding = StoredValue::new(0u64);
     let link = RwSignal::new(String::new());
     let written = StoredValue::new(None::<String>);
     let units = RwSignal::new(Units::Cm);
     let seam = RwSignal::new(true);
 
     let on_open = Callback::new(move |source: ScanSource| {
-        let ticket = opening.get_value() + 1;
-        opening.set_value(ticket);
+        let ticket = state
+            .try_update_untracked(EditorState::begin_open)
+            .unwrap_or_default();
         message.set(None);
         leptos::task::spawn_local(async move {
             let result = load(&source, progress, startup).await;
-            if opening.get_value() != ticket {
+            if !state.with_untracked(|s| s.is_latest_open(ticket)) {
                 return;
             }
             match result {
                 Ok((opened, Ok((network, scan_code, prediction)))) => {
-                    encoded.set_value(Some((network, scan_code)));
                     let summary = format!(
                         "{}: {} panels predicted from {} points.",
                         opened.name,
                         prediction.pattern.panels.len(),
                         opened.points.len()
                     );
-                    editing.set(Some(Editing::new(&opened, prediction)));
-                    scan.set(Some(opened));
+                    state.update(|s| s.open(opened, network, scan_code, prediction));
                     selected.set(None);
                     progress.set(Progress::Ready(summary));
                 }
                 Ok((opened, Err(why))) => {
-                    encoded.set_value(None);
                     progress.set(Progress::Ready(format!(
                         "{}: {} points.",
                         opened.name,
                         opened.points.len()
                     )));
-                    editing.set(None);
-                    scan.set(Some(opened));
+                    state.update(|s| s.open_without_design(opened));
                     message.set(Some(Message::notice(why)));
                 }
                 Err(why) => {
@@ -189,18 +136,14 @@ pub fn Editor() -> impl IntoView {
         }
         match open_fragment(&fragment) {
             Ok(design) => {
-                opening.set_value(opening.get_value() + 1);
-                decoding.set_value(decoding.get_value() + 1);
-                encoded.set_value(None);
                 let summary = format!(
                     "{}: {} panels, opened from a link.",
                     design.source,
                     design.pattern.panels.len()
                 );
                 written.set_value(Some(fragment));
-                scan.set(None);
                 selected.set(None);
-                editing.set(Some(Editing::restored(design)));
+                state.update(|s| s.restore(design));
                 progress.set(Progress::Ready(summary));
                 message.set(Some(Message::notice(RESTORED_NOTICE)));
             }
@@ -217,7 +160,7 @@ pub fn Editor() -> impl IntoView {
     });
     on_cleanup(move || hash_changes.remove());
     let on_copy = Callback::new(move |()| {
-        let Some(design) = editing.with_untracked(|e| e.as_ref().map(|e| e.design.clone())) else {
+        let Some(design) = state.with_untracked(|s| s.design().cloned()) else {
             return;
         };
         // The browser reports the new fragment later, as a hashchange to be ignored.
@@ -230,25 +173,24 @@ pub fn Editor() -> impl IntoView {
         }
     });
 
-    let instruction =
-        Memo::new(move |_| editing.with(|e| e.as_ref().map(|e| e.design.instruction())));
-    let shown = Memo::new(move |_| editing.with(|e| e.as_ref().map(Editing::shown)));
+    let instruction = Memo::new(move |_| state.with(EditorState::instruction));
+    let shown = Memo::new(move |_| state.with(EditorState::shown));
     Effect::new(move |previous: Option<Option<Instruction>>| {
         let current = instruction.get();
         if let (Some(Some(before)), Some(now)) = (&previous, &current)
             && before != now
         {
-            let ticket = decoding.get_value() + 1;
-            decoding.set_value(ticket);
-            let now = now.clone();
+            let run = state
+                .try_update_untracked(|s| s.begin_reprediction(now.clone()))
+                .flatten();
             leptos::task::spawn_local(async move {
-                let Some((network, scan_code)) = encoded.with_value(Clone::clone) else {
+                let Some(run) = run else {
                     return;
                 };
                 progress.set(Progress::Working(Step::Predicting));
                 yield_to_browser().await;
-                let result = network.repredict(&scan_code, &now).await;
-                if decoding.get_value() != ticket {
+                let result = run.network.repredict(&run.scan, &run.instruction).await;
+                if !state.with_untracked(|s| s.is_latest_reprediction(run.ticket)) {
                     return;
                 }
                 match result {
@@ -257,12 +199,7 @@ pub fn Editor() -> impl IntoView {
                             "{} panels predicted under the edited instruction.",
                             prediction.pattern.panels.len()
                         );
-                        editing.update(|e| {
-                            if let Some(e) = e {
-                                e.design.pattern = prediction.pattern;
-                                e.panel_slots = prediction.panel_slots;
-                            }
-                        });
+                        state.update(|s| s.repredicted(prediction));
                         progress.set(Progress::Ready(summary));
                     }
                     Err(why) => {
@@ -275,33 +212,13 @@ pub fn Editor() -> impl IntoView {
         current
     });
     let on_edit = Callback::new(move |edit: Edit| {
-        editing.update(|e| {
-            if let Some(e) = e {
-                e.design.history.push(edit);
-            }
-        });
+        state.update(|s| s.edit(edit));
     });
-    let can_undo = Signal::derive(move || {
-        editing.with(|e| e.as_ref().is_some_and(|e| e.design.history.can_undo()))
-    });
-    let can_redo = Signal::derive(move || {
-        editing.with(|e| e.as_ref().is_some_and(|e| e.design.history.can_redo()))
-    });
-    let on_undo = Callback::new(move |()| {
-        editing.update(|e| {
-            if let Some(e) = e {
-                e.design.history.undo();
-            }
-        })
-    });
-    let on_redo = Callback::new(move |()| {
-        editing.update(|e| {
-            if let Some(e) = e {
-                e.design.history.redo();
-            }
-        })
-    });
-    let enabled = Signal::derive(move || editing.with(Option::is_some));
+    let can_undo = Signal::derive(move || state.with(EditorState::can_undo));
+    let can_redo = Signal::derive(move || state.with(EditorState::can_redo));
+    let on_undo = Callback::new(move |()| state.update(EditorState::undo));
+    let on_redo = Callback::new(move |()| state.update(EditorState::redo));
+    let enabled = Signal::derive(move || state.with(|s| s.design().is_some()));
     let png_dpi = RwSignal::new(DEFAULT_DPI);
     let settings = Signal::derive(move || ExportSettings {
         units: units.get(),
@@ -313,11 +230,7 @@ pub fn Editor() -> impl IntoView {
         png_dpi: png_dpi.get(),
     });
     let stem = Signal::derive(move || {
-        editing.with(|e| {
-            e.as_ref()
-                .map(|e| file_stem(&e.design.source))
-                .unwrap_or_default()
-        })
+        state.with(|s| s.design().map(|d| file_stem(&d.source)).unwrap_or_default())
     });
     Effect::new(move |_| {
         let slot = selected
@@ -329,11 +242,7 @@ pub fn Editor() -> impl IntoView {
     });
 
     let points = Signal::derive(move || {
-        scan.with(|s| {
-            s.as_ref()
-                .map(|s| Arc::clone(&s.points))
-                .unwrap_or_default()
-        })
+        state.with(|s| s.scan().map(|s| Arc::clone(&s.points)).unwrap_or_default())
     });
     let outlines = Signal::derive(move || {
         shown.with(|s| {
@@ -343,7 +252,9 @@ pub fn Editor() -> impl IntoView {
         })
     });
     let notes = move || {
-        scan.with(|s| s.as_ref().map(|s| s.notes.clone()).unwrap_or_default())
+        state
+            .with(|s| s.scan().map(|s| s.notes.clone()))
+            .unwrap_or_default()
             .into_iter()
             .map(|note| view! { <li>{note}</li> })
             .collect_view()

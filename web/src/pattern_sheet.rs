@@ -1,17 +1,15 @@
-//! What the pattern editor draws: the panels laid out on one sheet (cm, y down), their edges with
-//! lengths, the numbered marks of stitched edges and the stitches whose two edges differ.
+//! What the pattern editor draws: [`pattern::export::drawing::draw`]'s sheet, the one the SVG,
+//! PDF, PNG and DXF exports encode, turned to the page's y-down frame (cm), with each edge's
+//! length for hovering and the stitches whose two edges differ. Lines, names and stitch
+//! numbers sit where they sit on paper.
 
-use kurbo::{Affine, BezPath, PathEl, Point, Rect, Shape, Vec2};
-use pattern::export::layout::lay_out;
-use pattern::export::seam::seam_allowance_outline;
-use pattern::export::svg::stitch_colour;
+use kurbo::{Affine, BezPath, Point, Rect, Shape as _};
+use pattern::export::Units;
+use pattern::export::drawing::{Role, Shape, draw, stitch_colour};
 use pattern::{Pattern, StitchMismatch, stitch_mismatches};
 
 /// Stitched edges whose lengths differ by more than this many cm get a warning.
 pub const MISMATCH_LIMIT_CM: f64 = 1.0;
-
-/// How far (cm) inside the panel a stitch number sits from its edge.
-const MARK_INSET_CM: f64 = 2.5;
 
 /// One edge of a drawn panel.
 #[derive(Clone, Debug, PartialEq)]
@@ -33,8 +31,10 @@ pub struct StitchMark {
     pub number: usize,
     /// Its colour, the same on both edges.
     pub colour: &'static str,
-    /// Where the number is written, just inside the panel from the edge's middle.
+    /// Where the number's baseline is centred, just inside the panel from the edge's middle.
     pub at: Point,
+    /// Its font size in cm.
+    pub size_cm: f64,
 }
 
 /// One panel as the editor draws it.
@@ -48,8 +48,12 @@ pub struct SheetPanel {
     pub sewing_line: String,
     /// The cut line with the seam allowance, when there is one.
     pub cut_line: Option<String>,
-    /// Where the name is written.
+    /// The grainline arrow, as SVG path data.
+    pub grainline: String,
+    /// Where the name's baseline is centred.
     pub label_at: Point,
+    /// The name's font size in cm.
+    pub label_size_cm: f64,
     /// The panel's box on the sheet, seam allowance included.
     pub bounds: Rect,
     /// The edges in loop order.
@@ -67,52 +71,82 @@ pub struct Sheet {
     pub mismatches: Vec<StitchMismatch>,
 }
 
-/// Lays out `pattern` with a seam allowance of `seam_allowance_cm` (0 for none); `slot_of` names
-/// each panel's slot. Every edge must name existing vertices ([`design::SlottedPattern::shown`]).
+/// Lays out and draws `pattern` with a seam allowance of `seam_allowance_cm` (0 for none);
+/// `slot_of` names each panel's slot. Panels that cannot be drawn are left out, as on paper.
 pub fn build_sheet(
     pattern: &Pattern,
     slot_of: impl Fn(&str) -> Option<usize>,
     seam_allowance_cm: f64,
 ) -> Sheet {
-    let (placed, size) = lay_out(pattern, seam_allowance_cm);
-    let to_sheet = Affine::new([1.0, 0.0, 0.0, -1.0, 0.0, size.height()]);
-    let panels = placed
+    let drawing = draw(pattern, seam_allowance_cm, Units::Cm);
+    let size = drawing.extent;
+    // The drawing is y up from the sheet's bottom; the page is y down from its top.
+    let to_page = Affine::new([1.0, 0.0, 0.0, -1.0, 0.0, size.height()]);
+    let panels = drawing
+        .pieces
         .iter()
-        .map(|place| {
-            let panel = &pattern.panels[&place.name];
-            let transform = to_sheet * Affine::translate(place.offset);
-            let counter_clockwise = panel.signed_area() >= 0.0;
-            let edges = (0..panel.edges.len())
-                .map(|index| {
-                    let path = panel.edge_path(index);
-                    let side = pattern::StitchSide::new(place.name.clone(), index);
-                    let stitch = pattern.stitch_of(&side).map(|(s, _)| StitchMark {
-                        number: s + 1,
-                        colour: stitch_colour(s),
-                        at: transform * inside_middle(&path, counter_clockwise),
-                    });
-                    SheetEdge {
-                        index,
-                        path: (transform * path).to_svg(),
-                        length_cm: panel.edge_length(index),
-                        stitch,
+        .map(|piece| {
+            let panel = &pattern.panels[&piece.name];
+            let mut sheet_panel = SheetPanel {
+                name: piece.name.clone(),
+                slot: slot_of(&piece.name),
+                sewing_line: String::new(),
+                cut_line: None,
+                grainline: String::new(),
+                label_at: Point::ZERO,
+                label_size_cm: 0.0,
+                bounds: Rect::ZERO,
+                edges: Vec::new(),
+            };
+            let mut outline: Option<BezPath> = None;
+            for item in &piece.items {
+                match (&item.role, &item.shape) {
+                    (Role::CutLine, Shape::Path(path)) => {
+                        let path = to_page * path.clone();
+                        outline = Some(path.clone());
+                        sheet_panel.cut_line = Some(path.to_svg());
                     }
-                })
-                .collect();
-            let sewing_line = transform * panel.outline();
-            let cut_line = (seam_allowance_cm > 0.0).then(|| {
-                transform * closed_polygon(&seam_allowance_outline(panel, seam_allowance_cm))
-            });
-            let bounds = cut_line.as_ref().unwrap_or(&sewing_line).bounding_box();
-            SheetPanel {
-                name: place.name.clone(),
-                slot: slot_of(&place.name),
-                sewing_line: sewing_line.to_svg(),
-                cut_line: cut_line.map(|path| path.to_svg()),
-                label_at: transform * panel.bounding_box().center(),
-                bounds,
-                edges,
+                    (Role::SewingLine, Shape::Path(path)) => {
+                        let path = to_page * path.clone();
+                        outline.get_or_insert_with(|| path.clone());
+                        sheet_panel.sewing_line = path.to_svg();
+                    }
+                    (Role::Grainline, Shape::Path(path)) => {
+                        sheet_panel.grainline = (to_page * path.clone()).to_svg();
+                    }
+                    (Role::Label, Shape::Text { at, size, .. }) => {
+                        sheet_panel.label_at = to_page * *at;
+                        sheet_panel.label_size_cm = *size;
+                    }
+                    (Role::Edge { index, stitch }, Shape::Path(path)) => {
+                        sheet_panel.edges.push(SheetEdge {
+                            index: *index,
+                            path: (to_page * path.clone()).to_svg(),
+                            length_cm: panel.edge_length(*index),
+                            stitch: stitch.map(|s| StitchMark {
+                                number: s + 1,
+                                colour: stitch_colour(s),
+                                at: Point::ZERO,
+                                size_cm: 0.0,
+                            }),
+                        });
+                    }
+                    // The drawing writes each stitch number right after its edge.
+                    (Role::StitchNumber { .. }, Shape::Text { at, size, .. }) => {
+                        if let Some(mark) = sheet_panel
+                            .edges
+                            .last_mut()
+                            .and_then(|edge| edge.stitch.as_mut())
+                        {
+                            mark.at = to_page * *at;
+                            mark.size_cm = *size;
+                        }
+                    }
+                    _ => {}
+                }
             }
+            sheet_panel.bounds = outline.map_or(Rect::ZERO, |path| path.bounding_box());
+            sheet_panel
         })
         .collect();
     Sheet {
@@ -120,43 +154,6 @@ pub fn build_sheet(
         size,
         mismatches: stitch_mismatches(pattern, MISMATCH_LIMIT_CM),
     }
-}
-
-/// The point halfway along `edge` (by length), moved a little into the panel.
-fn inside_middle(edge: &BezPath, counter_clockwise: bool) -> Point {
-    let mut points = Vec::new();
-    kurbo::flatten(edge.iter(), 0.05, |el| {
-        if let PathEl::MoveTo(p) | PathEl::LineTo(p) = el {
-            points.push(p);
-        }
-    });
-    let total: f64 = points.windows(2).map(|w| (w[1] - w[0]).hypot()).sum();
-    let mut walked = 0.0;
-    for w in points.windows(2) {
-        let step = (w[1] - w[0]).hypot();
-        if step > 0.0 && walked + step >= total / 2.0 {
-            let along = (w[1] - w[0]) / step;
-            let at = w[0] + along * (total / 2.0 - walked);
-            let left = Vec2::new(-along.y, along.x);
-            let inward = if counter_clockwise { left } else { -left };
-            return at + inward * MARK_INSET_CM;
-        }
-        walked += step;
-    }
-    points.first().copied().unwrap_or(Point::ZERO)
-}
-
-fn closed_polygon(points: &[Point]) -> BezPath {
-    let mut path = BezPath::new();
-    for (i, &p) in points.iter().enumerate() {
-        if i == 0 {
-            path.move_to(p);
-        } else {
-            path.line_to(p);
-        }
-    }
-    path.close_path();
-    path
 }
 
 #[cfg(test)]

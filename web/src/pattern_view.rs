@@ -226,7 +226,7 @@ fn draw_panel(
         .filter_map(|e| e.stitch.clone())
         .map(|m| {
             view! {
-                <text class="stitch-number" x=m.at.x y=m.at.y fill=m.colour data-stitch=m.number>
+                <text class="stitch-number" x=m.at.x y=m.at.y font-size=m.size_cm fill=m.colour data-stitch=m.number>
                     {m.number}
                 </text>
             }
@@ -241,9 +241,10 @@ fn draw_panel(
         >
             {panel.cut_line.clone().map(|d| view! { <path class="cut-line" d=d></path> })}
             <path class="sewing-line" d=panel.sewing_line.clone() fill=colour></path>
+            <path class="grainline" d=panel.grainline.clone()></path>
             {edges}
             {marks}
-            <text class="panel-name" x=panel.label_at.x y=panel.label_at.y>{panel.name.clone()}</text>
+            <text class="panel-name" x=panel.label_at.x y=panel.label_at.y font-size=panel.label_size_cm>{panel.name.clone()}</text>
         </g>
     }
 }

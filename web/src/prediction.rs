@@ -8,7 +8,7 @@ use design::Instruction;
 use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, instruction_prompt};
 
 use crate::browser::{fetch_bytes, fetch_text, yield_to_browser};
-use crate::scan_open::OpenedScan;
+use crate::scan_source::OpenedScan;
 
 /// The trained network on the device chosen at start-up, loaded once per page.
 pub struct Network {

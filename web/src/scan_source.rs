@@ -1,8 +1,15 @@
-//! Opening a scan: a drop zone, a file picker and "Try a sample" buttons.
+//! Where a scan comes from and how it is opened: the drop zone, file picker and "Try a sample"
+//! buttons, then the file's bytes, the mesh read from them and the point cloud sampled from it,
+//! with a pause for the browser between the heavy steps.
+
+use std::sync::Arc;
 
 use leptos::prelude::*;
 use pattern::templates::GARMENT_TYPES;
 use wasm_bindgen::JsCast;
+
+use crate::browser::{fetch_bytes, file_bytes, yield_to_browser};
+use crate::progress::{Progress, Step};
 
 /// Where a scan comes from.
 #[derive(Clone, Debug, PartialEq)]
@@ -94,4 +101,46 @@ pub fn ScanOpener(on_open: Callback<ScanSource>) -> impl IntoView {
             </div>
         </section>
     }
+}
+
+/// A scan that was read: its name, its sample garment if it is one, and its points (cm).
+#[derive(Clone, Debug, PartialEq)]
+pub struct OpenedScan {
+    /// The file's or sample's name.
+    pub name: String,
+    /// The garment type, for a bundled sample.
+    pub sample: Option<&'static str>,
+    /// The sampled points in the model's frame (cm).
+    pub points: Arc<Vec<[f32; 3]>>,
+    /// What the reader assumed (units, orientation, skipped parts).
+    pub notes: Vec<String>,
+}
+
+/// Reads `source` into points, reporting each step on `progress`; the error says why not.
+pub async fn open_scan(
+    source: &ScanSource,
+    progress: RwSignal<Progress>,
+) -> Result<OpenedScan, String> {
+    let name = source.name();
+    progress.set(Progress::Working(Step::Reading));
+    yield_to_browser().await;
+    let bytes = match source {
+        ScanSource::File(file) => file_bytes(file).await,
+        ScanSource::Sample(garment) => fetch_bytes(&format!("./samples/{garment}.glb")).await,
+    }
+    .map_err(|e| format!("Could not open {name}: {e}."))?;
+    let mesh =
+        scan_import::read_scan(&bytes).map_err(|e| format!("Could not open {name}: {e}."))?;
+    progress.set(Progress::Working(Step::Sampling));
+    yield_to_browser().await;
+    let points = predict::scan_cloud(&mesh, predict::SAMPLING_SEED);
+    Ok(OpenedScan {
+        name,
+        sample: match source {
+            ScanSource::Sample(garment) => Some(garment),
+            ScanSource::File(_) => None,
+        },
+        points: Arc::new(points),
+        notes: mesh.notes,
+    })
 }

@@ -1,0 +1,182 @@
+//! The editor's state as a plain type, as leptos' TodoMVC keeps its todos: the open scan, the
+//! design being edited, the network's encoding of the scan, and the tickets that let only the
+//! latest open or re-prediction land. The component holds it in one signal and calls its methods.
+
+use std::rc::Rc;
+
+use design::{Design, Edit, Instruction, SlottedPattern};
+use pattern::classes::PANEL_CLASS_COUNT;
+use predict::{EncodedScan, PredictedPattern};
+
+use crate::prediction::Network;
+use crate::scan_source::OpenedScan;
+
+/// The design being edited, with each panel's slot.
+#[derive(Clone, Debug, PartialEq)]
+struct Editing {
+    design: Design,
+    panel_slots: Vec<(String, usize)>,
+}
+
+/// A re-prediction to run: its ticket, the network and the encoded scan, and the instruction.
+pub struct Reprediction {
+    /// Only the reprediction holding the latest ticket may land.
+    pub ticket: u64,
+    /// The network that encoded the scan.
+    pub network: Rc<Network>,
+    /// The scan's encoding.
+    pub scan: Rc<EncodedScan>,
+    /// The instruction to decode under.
+    pub instruction: Instruction,
+}
+
+/// Everything the editor knows about the current scan and design.
+#[derive(Clone, Default)]
+pub struct EditorState {
+    scan: Option<OpenedScan>,
+    editing: Option<Editing>,
+    encoded: Option<(Rc<Network>, Rc<EncodedScan>)>,
+    opening: u64,
+    decoding: u64,
+}
+
+impl EditorState {
+    /// Starts opening a scan; the ticket says later whether it is still the latest.
+    pub fn begin_open(&mut self) -> u64 {
+        self.opening += 1;
+        self.opening
+    }
+
+    /// Whether the open of `ticket` is still the latest.
+    pub fn is_latest_open(&self, ticket: u64) -> bool {
+        self.opening == ticket
+    }
+
+    /// A scan opened and predicted: its design starts with the predicted panels switched on.
+    pub fn open(
+        &mut self,
+        scan: OpenedScan,
+        network: Rc<Network>,
+        encoded: Rc<EncodedScan>,
+        prediction: PredictedPattern,
+    ) {
+        let mut active = [false; PANEL_CLASS_COUNT];
+        for &(_, slot) in &prediction.panel_slots {
+            if let Some(on) = active.get_mut(slot) {
+                *on = true;
+            }
+        }
+        self.editing = Some(Editing {
+            design: Design::new(
+                scan.name.clone(),
+                Instruction::from_active(&active),
+                prediction.pattern,
+            ),
+            panel_slots: prediction.panel_slots,
+        });
+        self.encoded = Some((network, encoded));
+        self.scan = Some(scan);
+    }
+
+    /// A scan opened that the network could not predict: it is shown, with no design.
+    pub fn open_without_design(&mut self, scan: OpenedScan) {
+        self.editing = None;
+        self.encoded = None;
+        self.scan = Some(scan);
+    }
+
+    /// A design opened from a link, without its scan: nothing can be predicted again.
+    pub fn restore(&mut self, design: Design) {
+        self.opening += 1;
+        self.decoding += 1;
+        self.encoded = None;
+        self.scan = None;
+        let panel_slots = SlottedPattern::named_by_slot(design.pattern.clone()).panel_slots;
+        self.editing = Some(Editing {
+            design,
+            panel_slots,
+        });
+    }
+
+    /// The open scan.
+    pub fn scan(&self) -> Option<&OpenedScan> {
+        self.scan.as_ref()
+    }
+
+    /// The design being edited.
+    pub fn design(&self) -> Option<&Design> {
+        self.editing.as_ref().map(|e| &e.design)
+    }
+
+    /// The current instruction.
+    pub fn instruction(&self) -> Option<Instruction> {
+        self.design().map(Design::instruction)
+    }
+
+    /// The pattern as the current instruction shows it.
+    pub fn shown(&self) -> Option<SlottedPattern> {
+        let editing = self.editing.as_ref()?;
+        let instruction = editing.design.instruction();
+        let predicted = SlottedPattern {
+            pattern: editing.design.pattern.clone(),
+            panel_slots: editing.panel_slots.clone(),
+        };
+        Some(predicted.shown(|slot| instruction.slots.get(slot).is_some_and(|s| s.is_on())))
+    }
+
+    /// Starts decoding the scan again under `instruction`, when there is a scan to decode.
+    pub fn begin_reprediction(&mut self, instruction: Instruction) -> Option<Reprediction> {
+        self.decoding += 1;
+        let (network, scan) = self.encoded.clone()?;
+        Some(Reprediction {
+            ticket: self.decoding,
+            network,
+            scan,
+            instruction,
+        })
+    }
+
+    /// Whether the re-prediction of `ticket` is still the latest.
+    pub fn is_latest_reprediction(&self, ticket: u64) -> bool {
+        self.decoding == ticket
+    }
+
+    /// The re-predicted pattern replaces the design's, its history kept.
+    pub fn repredicted(&mut self, prediction: PredictedPattern) {
+        if let Some(e) = &mut self.editing {
+            e.design.pattern = prediction.pattern;
+            e.panel_slots = prediction.panel_slots;
+        }
+    }
+
+    /// Records an edit of the instruction.
+    pub fn edit(&mut self, edit: Edit) {
+        if let Some(e) = &mut self.editing {
+            e.design.history.push(edit);
+        }
+    }
+
+    /// Undoes the last edit.
+    pub fn undo(&mut self) {
+        if let Some(e) = &mut self.editing {
+            e.design.history.undo();
+        }
+    }
+
+    /// Redoes the last undone edit.
+    pub fn redo(&mut self) {
+        if let Some(e) = &mut self.editing {
+            e.design.history.redo();
+        }
+    }
+
+    /// Whether there is an edit to undo.
+    pub fn can_undo(&self) -> bool {
+        self.design().is_some_and(|d| d.history.can_undo())
+    }
+
+    /// Whether there is an edit to redo.
+    pub fn can_redo(&self) -> bool {
+        self.design().is_some_and(|d| d.history.can_redo())
+    }
+}
