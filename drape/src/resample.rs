@@ -1,19 +1,9 @@
 //! Resampling a panel edge's curve at uniform arc length.
 
-use kurbo::{BezPath, PathEl, Point};
+use kurbo::Point;
 
 /// How closely (cm) curves are flattened before resampling.
 pub const FLATTEN_TOLERANCE: f64 = 0.02;
-
-/// The flattened polyline of `path`.
-pub fn flatten(path: &BezPath) -> Vec<Point> {
-    let mut out = Vec::new();
-    kurbo::flatten(path, FLATTEN_TOLERANCE, |el| match el {
-        PathEl::MoveTo(p) | PathEl::LineTo(p) => out.push(p),
-        _ => {}
-    });
-    out
-}
 
 /// The length of a polyline.
 pub fn polyline_length(line: &[Point]) -> f64 {
@@ -53,14 +43,15 @@ pub fn segment_count(length: f64, edge: f64) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use kurbo::Shape;
+    use kurbo::{BezPath, Shape};
+    use pattern::geometry::flatten_path;
 
     #[test]
     fn resampled_points_are_evenly_spaced_on_a_curve() {
         let mut path = BezPath::new();
         path.move_to((0.0, 0.0));
         path.quad_to((10.0, 10.0), (20.0, 0.0));
-        let line = flatten(&path);
+        let line = flatten_path(&path, FLATTEN_TOLERANCE);
         let total = polyline_length(&line);
         assert!((total - path.perimeter(1e-6)).abs() < 0.01);
         let pts = resample(&line, 10);

@@ -4,10 +4,11 @@
 use std::collections::HashMap;
 
 use kurbo::Point;
+use pattern::geometry::flatten_path;
 use pattern::{Pattern, rotation};
 
 use crate::cloth::Cloth;
-use crate::resample::{flatten, polyline_length, resample, segment_count};
+use crate::resample::{FLATTEN_TOLERANCE, polyline_length, resample, segment_count};
 use crate::triangulate::{TriangulateError, triangulate};
 use crate::vec3::Vec3;
 
@@ -109,7 +110,7 @@ fn edge_lines<'a>(pattern: &'a Pattern, names: &[&'a str]) -> HashMap<&'a str, V
             let lines = (0..panel.edges.len())
                 .map(|e| {
                     let (s, t) = panel.edge_points(e);
-                    flatten(&panel.edges[e].curve.path(s, t))
+                    flatten_path(&panel.edges[e].curve.path(s, t), FLATTEN_TOLERANCE)
                 })
                 .collect();
             (name, lines)

@@ -233,6 +233,21 @@ mod tests {
     }
 
     #[test]
+    fn circle_edges_bulge_to_the_requested_side() {
+        let (a, b) = (Point::new(-1.0, 0.0), Point::new(1.0, 0.0));
+        let arc = |right| Curve::Arc {
+            radius: 1.0,
+            large_arc: false,
+            right,
+        };
+        // A half circle bulging left of (-1,0) → (1,0): upwards, to y = 1.
+        let top = arc(false).path(a, b).bounding_box().y1;
+        assert!((top - 1.0).abs() < 1e-3, "{top}");
+        let bottom = arc(true).path(a, b).bounding_box().y0;
+        assert!((bottom + 1.0).abs() < 1e-3, "{bottom}");
+    }
+
+    #[test]
     fn large_arc_is_longer_than_small_arc() {
         let len = |large_arc| {
             Curve::Arc {

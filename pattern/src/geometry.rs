@@ -59,11 +59,7 @@ impl Panel {
     ///
     /// The polygon starts at the loop's first vertex and is not repeated at the end.
     pub fn flatten(&self, tolerance: f64) -> Vec<Point> {
-        let mut points = Vec::new();
-        kurbo::flatten(self.outline(), tolerance, |el| match el {
-            PathEl::MoveTo(p) | PathEl::LineTo(p) => points.push(p),
-            _ => {}
-        });
+        let mut points = flatten_path(&self.outline(), tolerance);
         if points.len() > 1 && points.first() == points.last() {
             points.pop();
         }
@@ -81,6 +77,17 @@ impl Panel {
     pub fn self_intersects(&self) -> bool {
         polygon_self_intersects(&self.flatten(INTERSECTION_TOLERANCE))
     }
+}
+
+/// The points of `path` flattened to lines within `tolerance` (cm) of its curves, every
+/// subpath's start included (a closing segment adds no point).
+pub fn flatten_path(path: &BezPath, tolerance: f64) -> Vec<Point> {
+    let mut points = Vec::new();
+    kurbo::flatten(path, tolerance, |el| match el {
+        PathEl::MoveTo(p) | PathEl::LineTo(p) => points.push(p),
+        _ => {}
+    });
+    points
 }
 
 /// The shoelace area of a closed polygon (positive when counter-clockwise).
