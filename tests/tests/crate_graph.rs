@@ -1,0 +1,174 @@
+//! The workspace's crate graph, read from `cargo metadata`: dependencies point one way, the
+//! page reaches the network only through `predict`, training stays out of `model` and of the
+//! browser build, and the README's layout table names every crate.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::PathBuf;
+use std::process::Command;
+
+use serde_json::Value;
+
+/// The workspace root, as cargo names it when it runs the tests.
+fn workspace_root() -> PathBuf {
+    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from);
+    manifest.join("..")
+}
+
+/// `cargo metadata` of the workspace.
+fn metadata() -> Value {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let output = Command::new(cargo)
+        .args(["metadata", "--format-version", "1", "--offline"])
+        .current_dir(workspace_root())
+        .output()
+        .expect("cargo metadata runs");
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("cargo metadata writes JSON")
+}
+
+/// One workspace crate: its folder and its dependencies on other workspace crates.
+struct Member {
+    folder: String,
+    /// Normal (and build) dependencies on workspace crates.
+    uses: BTreeSet<String>,
+    /// Dev-dependencies on workspace crates.
+    tests_use: BTreeSet<String>,
+}
+
+/// The workspace crates by name.
+fn members(metadata: &Value) -> BTreeMap<String, Member> {
+    let ids: BTreeSet<&str> = metadata["workspace_members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    let packages: Vec<&Value> = metadata["packages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| ids.contains(p["id"].as_str().unwrap()))
+        .collect();
+    let names: BTreeSet<String> = packages
+        .iter()
+        .map(|p| p["name"].as_str().unwrap().to_string())
+        .collect();
+    packages
+        .iter()
+        .map(|p| {
+            let manifest = PathBuf::from(p["manifest_path"].as_str().unwrap());
+            let folder = manifest
+                .parent()
+                .and_then(|d| d.file_name())
+                .map(|f| f.to_string_lossy().into_owned())
+                .unwrap();
+            let mut uses = BTreeSet::new();
+            let mut tests_use = BTreeSet::new();
+            for dep in p["dependencies"].as_array().unwrap() {
+                let name = dep["name"].as_str().unwrap().to_string();
+                if !names.contains(&name) {
+                    continue;
+                }
+                match dep["kind"].as_str() {
+                    Some("dev") => tests_use.insert(name),
+                    _ => uses.insert(name),
+                };
+            }
+            let name = p["name"].as_str().unwrap().to_string();
+            (
+                name,
+                Member {
+                    folder,
+                    uses,
+                    tests_use,
+                },
+            )
+        })
+        .collect()
+}
+
+/// Every crate `name` depends on, directly or not, through normal dependencies.
+fn reachable(members: &BTreeMap<String, Member>, name: &str) -> BTreeSet<String> {
+    let mut seen = BTreeSet::new();
+    let mut todo = vec![name.to_string()];
+    while let Some(next) = todo.pop() {
+        for dep in &members[&next].uses {
+            if seen.insert(dep.clone()) {
+                todo.push(dep.clone());
+            }
+        }
+    }
+    seen
+}
+
+#[test]
+fn dependencies_point_one_way_and_the_page_reaches_the_network_through_predict() {
+    let members = members(&metadata());
+    for name in members.keys() {
+        assert!(
+            !reachable(&members, name).contains(name),
+            "{name} depends on itself through other crates"
+        );
+    }
+    let web = &members["web"];
+    assert!(web.uses.contains("predict"));
+    assert!(
+        !web.uses.contains("model") && !web.tests_use.contains("model"),
+        "web imports model"
+    );
+    assert!(
+        !reachable(&members, "web").contains("training"),
+        "the browser build carries training code"
+    );
+    let below_model = reachable(&members, "model");
+    for crate_above in ["training", "predict", "design", "drape", "web", "tailor"] {
+        assert!(
+            !below_model.contains(crate_above),
+            "model depends on {crate_above}"
+        );
+    }
+    assert!(!reachable(&members, "pattern").contains("model"));
+    assert!(reachable(&members, "tailor").contains("training"));
+}
+
+#[test]
+fn only_the_training_crate_enables_the_optimizer() {
+    let metadata = metadata();
+    let packages = metadata["packages"].as_array().unwrap();
+    let burn_features = |crate_name: &str| -> Vec<String> {
+        let package = packages
+            .iter()
+            .find(|p| p["name"] == crate_name)
+            .unwrap_or_else(|| panic!("no crate {crate_name}"));
+        package["dependencies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|d| d["name"] == "burn")
+            .flat_map(|d| d["features"].as_array().unwrap().clone())
+            .filter_map(|f| f.as_str().map(String::from))
+            .collect()
+    };
+    assert!(burn_features("training").contains(&"optim".to_string()));
+    let model = burn_features("model");
+    assert!(!model.is_empty(), "model uses burn");
+    assert!(
+        !model.iter().any(|f| f == "optim" || f == "autodiff"),
+        "model enables {model:?}"
+    );
+}
+
+#[test]
+fn the_readme_layout_table_names_every_crate() {
+    let members = members(&metadata());
+    let readme = std::fs::read_to_string(workspace_root().join("README.md")).unwrap();
+    for member in members.values() {
+        let row = format!("| `{}/` |", member.folder);
+        assert!(readme.contains(&row), "README has no row {row}");
+    }
+}
