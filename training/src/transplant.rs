@@ -22,7 +22,7 @@ use model::unit_frame::FRAME_SCALE_CM;
 pub struct PointOrigins {
     /// The unit frame's centre in scan coordinates (cm).
     pub centre: [f32; 3],
-    /// Each point's class slot (`dataset::NO_SLOT` for none).
+    /// Each point's class slot (`drape::points_file::NO_SLOT` for none).
     pub slots: Vec<u8>,
 }
 

@@ -180,3 +180,76 @@ impl EditorState {
         self.design().is_some_and(|d| d.history.can_redo())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pattern::classes::{CLASS_SLOTS, class_slot};
+    use pattern::templates::template;
+    use wasm_bindgen_test::*;
+
+    /// The tee template with its panels named by their class slot, as a shared design has them.
+    fn shared_tee() -> Design {
+        let tee = template("tee").unwrap();
+        let key = |name: &str| CLASS_SLOTS[class_slot("tee", name).unwrap()].0.to_string();
+        let mut pattern = tee.clone();
+        pattern.panels = tee
+            .panels
+            .iter()
+            .map(|(name, panel)| (key(name), panel.clone()))
+            .collect();
+        pattern.panel_order = None;
+        for side in pattern.stitches.iter_mut().flat_map(|s| s.sides.iter_mut()) {
+            side.panel = key(&side.panel);
+        }
+        let active: Vec<bool> = CLASS_SLOTS
+            .iter()
+            .map(|(key, _)| pattern.panels.contains_key(*key))
+            .collect();
+        Design::new("tee", Instruction::from_active(&active), pattern)
+    }
+
+    fn shown_names(state: &EditorState) -> Vec<String> {
+        let shown = state.shown().expect("a design is open");
+        shown.pattern.panels.keys().cloned().collect()
+    }
+
+    #[wasm_bindgen_test]
+    fn a_restored_design_hides_a_switched_off_slot_until_the_edit_is_undone() {
+        let mut state = EditorState::default();
+        state.restore(shared_tee());
+        assert!(state.scan().is_none());
+        assert_eq!(shown_names(&state).len(), 6);
+        let sleeve = CLASS_SLOTS
+            .iter()
+            .position(|(k, _)| *k == "sleeve_lf")
+            .unwrap();
+        state.edit(Edit::Toggle {
+            slot: sleeve,
+            on: false,
+        });
+        assert!(!shown_names(&state).contains(&"sleeve_lf".to_string()));
+        assert_eq!(shown_names(&state).len(), 5);
+        assert!(state.can_undo() && !state.can_redo());
+        state.undo();
+        assert_eq!(shown_names(&state).len(), 6);
+        assert!(state.can_redo());
+        state.redo();
+        assert_eq!(shown_names(&state).len(), 5);
+    }
+
+    #[wasm_bindgen_test]
+    fn only_the_latest_open_lands_and_a_design_without_its_scan_is_not_predicted_again() {
+        let mut state = EditorState::default();
+        let first = state.begin_open();
+        let second = state.begin_open();
+        assert!(!state.is_latest_open(first) && state.is_latest_open(second));
+        state.restore(shared_tee());
+        assert!(
+            !state.is_latest_open(second),
+            "a link opened meanwhile wins"
+        );
+        let instruction = state.instruction().unwrap();
+        assert!(state.begin_reprediction(instruction).is_none());
+    }
+}

@@ -201,6 +201,44 @@ mod tests {
     }
 
     #[wasm_bindgen_test]
+    fn names_and_stitch_numbers_sit_where_the_exports_put_them() {
+        let tee = template("tee").unwrap();
+        let sheet = build_sheet(&tee, |_| None, 1.0);
+        let drawing = draw(&tee, 1.0, Units::Cm);
+        let on_page = |p: Point| Point::new(p.x, drawing.extent.height() - p.y);
+        assert_eq!(sheet.panels.len(), drawing.pieces.len());
+        for (panel, piece) in sheet.panels.iter().zip(&drawing.pieces) {
+            assert_eq!(panel.name, piece.name);
+            let numbers: Vec<(usize, Point)> = piece
+                .items
+                .iter()
+                .filter_map(|item| match (&item.role, &item.shape) {
+                    (Role::StitchNumber { stitch }, Shape::Text { at, .. }) => Some((*stitch, *at)),
+                    _ => None,
+                })
+                .collect();
+            let marks: Vec<&StitchMark> = panel
+                .edges
+                .iter()
+                .filter_map(|e| e.stitch.as_ref())
+                .collect();
+            assert_eq!(marks.len(), numbers.len());
+            for (mark, (stitch, at)) in marks.iter().zip(numbers) {
+                assert_eq!(mark.number, stitch + 1);
+                assert!((mark.at - on_page(at)).hypot() < 1e-9, "{}", panel.name);
+            }
+            let label = piece
+                .items
+                .iter()
+                .find_map(|item| match (&item.role, &item.shape) {
+                    (Role::Label, Shape::Text { at, .. }) => Some(*at),
+                    _ => None,
+                });
+            assert!((panel.label_at - on_page(label.unwrap())).hypot() < 1e-9);
+        }
+    }
+
+    #[wasm_bindgen_test]
     fn a_stretched_edge_is_listed_on_the_sheet() {
         let mut tee = template("tee").unwrap();
         assert!(build_sheet(&tee, |_| None, 0.0).mismatches.is_empty());
