@@ -1,5 +1,5 @@
-//! The inference API shared by `tailor predict` and the web app: encode a scan once, then decode
-//! it under any prompt, so a personalization edit re-runs only the decoder. Every read-back is
+//! The network's inference, which `predict` wraps for `tailor` and the page: encode a scan once,
+//! then decode it under any prompt, so a personalization edit re-runs only the decoder. Every read-back is
 //! asynchronous (WebGPU forbids synchronous ones) and nothing here touches the file system.
 
 use std::fmt;
