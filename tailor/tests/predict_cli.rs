@@ -71,6 +71,34 @@ fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
 }
 
 #[test]
+fn predict_works_from_any_directory_with_its_built_in_weights() {
+    let elsewhere = std::env::temp_dir().join(format!("tailor-elsewhere-{}", std::process::id()));
+    std::fs::create_dir_all(&elsewhere).unwrap();
+    let sample = Path::new(env!("CARGO_MANIFEST_DIR")).join("../public/samples/tee.glb");
+    let json = elsewhere.join("tee.json");
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .current_dir(&elsewhere)
+        .args(["predict", sample.to_str().unwrap(), "-o", "tee.json"])
+        .output()
+        .expect("the binary runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let pattern = pattern::Pattern::from_json(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(pattern.panels.len(), 6, "{:?}", pattern.panels.keys());
+
+    // Weights named on the command line are read from there, and a wrong path says so.
+    let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
+        .current_dir(&elsewhere)
+        .args(["predict", sample.to_str().unwrap(), "-o", "x.json"])
+        .args(["--weights", "missing.bpk"])
+        .output()
+        .expect("the binary runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("missing.config.json"), "{stderr}");
+}
+
+#[test]
 fn a_broken_scan_is_refused_with_its_reason() {
     let broken = scratch("broken.glb");
     std::fs::write(&broken, b"glTF\x02\x00\x00\x00\xff\xff\x00\x00").unwrap();

@@ -15,7 +15,6 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
-use model::Device;
 use model::inference::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
 use pattern::Pattern;
@@ -29,6 +28,7 @@ use serde_json::{Value, json};
 use training::example_loader::{load_example, read_points, split_items};
 
 use crate::evaluation::{Tally, TruthPanel, panel_iou};
+use crate::predictor_weights::load_predictor;
 
 /// Arguments of `tailor eval`.
 #[derive(clap::Args)]
@@ -85,7 +85,7 @@ const BY_TYPE_KEY: &str = "text/learned";
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let predictor = load_predictor(&args.weights)?;
+    let predictor = load_predictor(Some(&args.weights))?;
     let config = predictor.config().clone();
     let mut table = serde_json::Map::new();
     let mut items_by_type: BTreeMap<String, Vec<TestItem>> = BTreeMap::new();
@@ -177,19 +177,6 @@ fn uninstructed(recognized: &RecognizedScan, baseline: bool) -> Prompt {
     } else {
         recognized.prompt()
     }
-}
-
-/// The predictor of `weights` and the configuration beside them, on the CPU.
-pub fn load_predictor(weights: &Path) -> Result<PatternPredictor> {
-    let config_path = weights.with_extension("config.json");
-    let config = fs::read_to_string(&config_path)
-        .with_context(|| format!("reading {}", config_path.display()))?;
-    let bytes = fs::read(weights).with_context(|| format!("reading {}", weights.display()))?;
-    Ok(PatternPredictor::from_bytes(
-        &config,
-        &bytes,
-        Device::flex(),
-    )?)
 }
 
 fn to_array(flags: &[bool]) -> [bool; model::SLOT_COUNT] {

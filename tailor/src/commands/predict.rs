@@ -15,7 +15,7 @@ use pattern::export::svg::{SvgOptions, to_svg};
 use predict::{OutlineSource, SAMPLING_SEED, instruction_prompt, no_pause, scan_cloud};
 use scan_import::read_scan;
 
-use super::eval::load_predictor;
+use crate::predictor_weights::load_predictor;
 
 /// Arguments of `tailor predict`.
 #[derive(clap::Args)]
@@ -31,9 +31,10 @@ pub struct Args {
     /// Also draw the pattern as SVG here.
     #[arg(long)]
     svg: Option<PathBuf>,
-    /// The trained weights (their configuration is read from `<weights>.config.json`).
-    #[arg(long, default_value = "public/weights/personaltailor.bpk")]
-    weights: PathBuf,
+    /// Other trained weights (their configuration is read from `<weights>.config.json`); the
+    /// committed weights, built into `tailor`, by default.
+    #[arg(long)]
+    weights: Option<PathBuf>,
     /// Take panel outlines from the vectorized masks instead of the learned outline head.
     #[arg(long)]
     mask_outlines: bool,
@@ -54,7 +55,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     } else {
         OutlineSource::Learned
     };
-    let predictor = load_predictor(&args.weights)?.with_outline_source(source);
+    let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
     let (scan, mut predicted) =
         block_on(predictor.predict_cloud(&scan_cloud(&mesh, args.seed), no_pause))?;
     if let Some(text) = &args.prompt {
