@@ -20,4 +20,4 @@ pub use instruction::{Instruction, SlotState};
 pub use interpret::{Interpretation, interpret};
 pub use link::{LinkError, decode, encode};
 pub use operation::SlotOperation;
-pub use slotted_pattern::SlottedPattern;
+pub use slotted_pattern::{SlottedPattern, slots_by_panel_name};

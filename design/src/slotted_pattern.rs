@@ -5,6 +5,21 @@ use pattern::Pattern;
 use pattern::classes::CLASS_SLOTS;
 use pattern::export::layout::is_drawable;
 
+/// The class slot of each panel of `pattern` named by its slot's key (as the network names them,
+/// and so a shared design).
+pub fn slots_by_panel_name(pattern: &Pattern) -> Vec<(String, usize)> {
+    pattern
+        .panels
+        .keys()
+        .filter_map(|name| {
+            CLASS_SLOTS
+                .iter()
+                .position(|(key, _)| key == name)
+                .map(|slot| (name.clone(), slot))
+        })
+        .collect()
+}
+
 /// A sewing pattern with the class slot of each panel, as predicted or as restored from a link.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlottedPattern {
@@ -15,24 +30,6 @@ pub struct SlottedPattern {
 }
 
 impl SlottedPattern {
-    /// A pattern whose panels are named by their class slot's key (as a shared design is).
-    pub fn named_by_slot(pattern: Pattern) -> SlottedPattern {
-        let panel_slots = pattern
-            .panels
-            .keys()
-            .filter_map(|name| {
-                CLASS_SLOTS
-                    .iter()
-                    .position(|(key, _)| key == name)
-                    .map(|slot| (name.clone(), slot))
-            })
-            .collect();
-        SlottedPattern {
-            pattern,
-            panel_slots,
-        }
-    }
-
     /// The slot of panel `name`, if it has one.
     pub fn slot_of(&self, name: &str) -> Option<usize> {
         self.panel_slots

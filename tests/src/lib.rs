@@ -28,15 +28,19 @@ macro_rules! in_both_modes {
     };
 }
 
+/// The repository's root, as cargo names it when it runs the tests: a build cached from another
+/// clone of the repository keeps that clone's path in `env!`.
+pub fn checkout_dir() -> PathBuf {
+    std::env::var_os("CARGO_MANIFEST_DIR")
+        .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from)
+        .join("..")
+}
+
 /// The folder holding the app that `trunk build` produced (`PT_DIST` overrides it).
 pub fn dist_dir() -> PathBuf {
-    // The checkout as cargo names it when it runs the tests: a build cached from another clone
-    // of the repository keeps that clone's path in `env!`.
-    let checkout = std::env::var_os("CARGO_MANIFEST_DIR")
-        .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from);
     let dist = std::env::var_os("PT_DIST")
         .map(PathBuf::from)
-        .unwrap_or_else(|| checkout.join("../dist"));
+        .unwrap_or_else(|| checkout_dir().join("dist"));
     assert!(
         dist.join("index.html").is_file(),
         "no built app in {}: run `trunk build` first (the README's test command does)",

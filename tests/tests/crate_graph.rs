@@ -6,21 +6,15 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 use std::process::Command;
 
+use e2e::checkout_dir;
 use serde_json::Value;
-
-/// The workspace root, as cargo names it when it runs the tests.
-fn workspace_root() -> PathBuf {
-    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
-        .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from);
-    manifest.join("..")
-}
 
 /// `cargo metadata` of the workspace.
 fn metadata() -> Value {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let output = Command::new(cargo)
         .args(["metadata", "--format-version", "1", "--offline"])
-        .current_dir(workspace_root())
+        .current_dir(checkout_dir())
         .output()
         .expect("cargo metadata runs");
     assert!(
@@ -166,7 +160,7 @@ fn only_the_training_crate_enables_the_optimizer() {
 #[test]
 fn the_readme_layout_table_names_every_crate() {
     let members = members(&metadata());
-    let readme = std::fs::read_to_string(workspace_root().join("README.md")).unwrap();
+    let readme = std::fs::read_to_string(checkout_dir().join("README.md")).unwrap();
     for member in members.values() {
         let row = format!("| `{}/` |", member.folder);
         assert!(readme.contains(&row), "README has no row {row}");

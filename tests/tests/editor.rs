@@ -2,9 +2,9 @@
 //! give their panels, edits predict the pattern again and undo restores it, and broken files give
 //! their message.
 
-use e2e::ComputeMode;
 use e2e::editor::{EditorPage, TEE_SLOTS};
 use e2e::page::wait_for_value;
+use e2e::{ComputeMode, checkout_dir};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -160,9 +160,7 @@ async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMod
 
 /// A folder of broken scans: each file's name, bytes and a phrase its message must contain.
 fn broken_scans(dir: &std::path::Path) -> Vec<(PathBuf, &'static str)> {
-    let tee =
-        std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../public/samples/tee.glb"))
-            .unwrap();
+    let tee = std::fs::read(checkout_dir().join("public/samples/tee.glb")).unwrap();
     let draco = r##"{"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],
         "extensionsRequired":["KHR_draco_mesh_compression"],"meshes":[{"primitives":[{"attributes":{},
         "extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}}}]}],

@@ -4,7 +4,7 @@
 
 use std::rc::Rc;
 
-use design::{Design, Edit, Instruction, SlottedPattern};
+use design::{Design, Edit, Instruction, SlottedPattern, slots_by_panel_name};
 use pattern::classes::PANEL_CLASS_COUNT;
 use predict::{EncodedScan, PredictedPattern};
 
@@ -91,7 +91,7 @@ impl EditorState {
         self.decoding += 1;
         self.encoded = None;
         self.scan = None;
-        let panel_slots = SlottedPattern::named_by_slot(design.pattern.clone()).panel_slots;
+        let panel_slots = slots_by_panel_name(&design.pattern);
         self.editing = Some(Editing {
             design,
             panel_slots,
