@@ -8,7 +8,8 @@ export PATH="$HOME/.cargo/bin:$PATH"
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/personaltailor/target}"
 TRUNK_VERSION="0.21.14"
 
-say() { printf '\033[1m==> %s\033[0m\n' "$*"; }
+# Each step's heading with the time since set-up began, to see where a cold run waits.
+say() { printf '\033[1m==> [%s] %s\033[0m\n' "$(date -u -d "@$((SECONDS))" +%H:%M:%S)" "$*"; }
 
 apt_install() {
   if [ -z "${apt_updated:-}" ]; then
@@ -45,20 +46,24 @@ SHIM
 }
 
 # wasm-bindgen-cli must equal the wasm-bindgen of Cargo.lock, or Trunk tries to download one.
+# Without its TLS stack (aws-lc, minutes of C): its test runner talks plain HTTP to ChromeDriver.
 ensure_wasm_bindgen() {
   local wanted
   wanted=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' "$repo_root/Cargo.lock")
   if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$wanted" ] ||
     ! command -v wasm-bindgen-test-runner >/dev/null; then
     say "installing wasm-bindgen-cli $wanted"
-    cargo install wasm-bindgen-cli --version "$wanted" --force
+    cargo install wasm-bindgen-cli --version "$wanted" --no-default-features --force
   fi
 }
 
+# Trunk without its TLS stacks and update check (it fetches nothing here: the tools above are
+# installed beforehand), and without its fat-LTO release profile: 13 minutes cold become about 4.
 ensure_trunk() {
   if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
     say "installing trunk $TRUNK_VERSION"
-    cargo install trunk --version "$TRUNK_VERSION" --locked --force
+    CARGO_PROFILE_RELEASE_LTO=off CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_OPT_LEVEL=1 \
+      cargo install trunk --version "$TRUNK_VERSION" --locked --no-default-features --force
   fi
 }
 
