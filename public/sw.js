@@ -1,6 +1,7 @@
-// PersonalTailor's service worker: precaches the app and its assets so that it works offline.
-// The build (web/build/write-service-worker.sh) fills in VERSION and PRECACHE from the files
-// Trunk produced, hashed names included; a new build changes VERSION and so installs afresh.
+// PersonalTailor's service worker: precaches the app and its weights so that it works offline,
+// and keeps each sample once it has been opened. The build (web/build/write-service-worker.sh)
+// fills in VERSION and PRECACHE from the files Trunk produced, hashed names included (samples
+// left out); a new build changes VERSION and so installs afresh.
 const VERSION = "unbuilt";
 const PRECACHE = [];
 const CACHE_PREFIX = "personaltailor-";
@@ -53,7 +54,16 @@ async function pageFromNetwork(request) {
 }
 
 // Assets have content-hashed names or belong to this version: the cache is always right for them.
+// What is not cached yet (a sample opened for the first time) is kept once fetched.
 async function assetFromCache(request) {
   const cache = await caches.open(CACHE);
-  return (await cache.match(request, { ignoreSearch: true })) || fetch(request);
+  const cached = await cache.match(request, { ignoreSearch: true });
+  if (cached) {
+    return cached;
+  }
+  const response = await fetch(request);
+  if (response.ok && new URL(request.url).pathname.includes("/samples/")) {
+    await cache.put(request, response.clone());
+  }
+  return response;
 }

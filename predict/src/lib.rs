@@ -7,14 +7,15 @@ mod instruction_prompt;
 mod outline;
 mod pattern_predictor;
 mod scan_cloud;
+mod stage;
 
 pub use instruction_prompt::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};
 pub use pattern_predictor::{
-    PatternPredictor, PredictError, PredictedPattern, RecognizedScan, no_pause,
-    prediction_to_pattern,
+    PatternPredictor, PredictError, PredictedPattern, RecognizedScan, prediction_to_pattern,
 };
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
+pub use stage::{Stage, no_pause};
 
 /// The device the network runs on (flex on the CPU, wgpu/WebGPU on the GPU).
 pub use model::Device;

@@ -16,6 +16,7 @@ use serde_json::json;
 
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
 use crate::scan_cloud::PRESENCE_VIEWS;
+use crate::stage::{Stage, no_pause};
 
 /// Why a prediction could not be made.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -71,9 +72,6 @@ impl RecognizedScan {
         Prompt::text(&self.found())
     }
 }
-
-/// The pause of a caller that need not hand control back between steps.
-pub async fn no_pause() {}
 
 /// The trained network ready to predict patterns on one device.
 #[derive(Debug)]
@@ -131,12 +129,12 @@ impl PatternPredictor {
     /// confidences of its disjoint views (up to [`PRESENCE_VIEWS`], as many as the cloud holds)
     /// averaged, because one view's vote wavers where two garment types look alike (a tee and a
     /// jacket differ by the front opening). The first view's encoding is kept for every
-    /// prediction. `pause` is awaited after each view: a page hands the browser its turn there,
-    /// so that it stays responsive while the network runs on its thread ([`no_pause`] elsewhere).
+    /// prediction. `pause` is awaited after each view with the [`Stage`] that ended: a page times
+    /// it and hands the browser its turn there ([`no_pause`] elsewhere).
     pub async fn recognize(
         &self,
         cloud: &[[f32; 3]],
-        pause: impl AsyncFn(),
+        pause: impl AsyncFn(Stage),
     ) -> Result<RecognizedScan, PredictError> {
         let count = self.config().points;
         let views = (cloud.len() / count).clamp(1, PRESENCE_VIEWS);
@@ -151,21 +149,24 @@ impl PatternPredictor {
                 *sum += c / views as f32;
             }
             kept.get_or_insert(scan);
-            pause().await;
+            pause(Stage::Encoded { view }).await;
         }
         let scan = kept.expect("at least one view");
         Ok(RecognizedScan { scan, confidences })
     }
 
     /// Recognizes a scan's cloud (pausing as [`Self::recognize`] does) and predicts the panels
-    /// found; the returned encoding serves every later edit.
+    /// found, pausing after each step as [`Self::predict_paused`] does; the returned encoding
+    /// serves every later edit.
     pub async fn predict_cloud(
         &self,
         cloud: &[[f32; 3]],
-        pause: impl AsyncFn(),
+        pause: impl AsyncFn(Stage),
     ) -> Result<(EncodedScan, PredictedPattern), PredictError> {
-        let recognized = self.recognize(cloud, pause).await?;
-        let predicted = self.predict(&recognized.scan, &recognized.prompt()).await?;
+        let recognized = self.recognize(cloud, &pause).await?;
+        let predicted = self
+            .predict_paused(&recognized.scan, &recognized.prompt(), &pause)
+            .await?;
         Ok((recognized.scan, predicted))
     }
 
@@ -175,8 +176,22 @@ impl PatternPredictor {
         scan: &EncodedScan,
         prompt: &Prompt,
     ) -> Result<PredictedPattern, PredictError> {
+        self.predict_paused(scan, prompt, no_pause).await
+    }
+
+    /// The pattern of `scan` under `prompt`, awaiting `pause` after the decoder
+    /// ([`Stage::Decoded`]) and after the pattern is assembled ([`Stage::Assembled`]).
+    pub async fn predict_paused(
+        &self,
+        scan: &EncodedScan,
+        prompt: &Prompt,
+        pause: impl AsyncFn(Stage),
+    ) -> Result<PredictedPattern, PredictError> {
         let prediction = self.inner.decode(scan, prompt).await?;
-        Ok(prediction_to_pattern(prediction, prompt, self.source))
+        pause(Stage::Decoded).await;
+        let predicted = prediction_to_pattern(prediction, prompt, self.source);
+        pause(Stage::Assembled).await;
+        Ok(predicted)
     }
 }
 

@@ -12,10 +12,22 @@ use tempfile::TempDir;
 /// Which compute path the browser offers the page.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ComputeMode {
-    /// WebGPU on SwiftShader (`--enable-unsafe-webgpu`): the page should pick WebGPU.
+    /// WebGPU on SwiftShader (`--enable-unsafe-webgpu`), asked for by the page's address
+    /// (`?compute=webgpu`): left to choose, the page would prefer its CPU path to a software
+    /// adapter.
     WebGpu,
     /// No WebGPU adapter: the page should fall back to the CPU.
     Cpu,
+}
+
+impl ComputeMode {
+    /// The query the page's address carries in this mode.
+    pub fn query(self) -> &'static str {
+        match self {
+            ComputeMode::WebGpu => "?compute=webgpu",
+            ComputeMode::Cpu => "",
+        }
+    }
 }
 
 /// A running chromedriver with one browser session; both end when it is dropped.

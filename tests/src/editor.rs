@@ -32,7 +32,7 @@ impl EditorPage {
         let browser = Browser::launch_with(mode, downloads).await;
         browser
             .client
-            .goto(&format!("{}{fragment}", server.url()))
+            .goto(&format!("{}{}{fragment}", server.url(), mode.query()))
             .await
             .unwrap();
         let status = wait_for_compute_status(&browser.client).await;

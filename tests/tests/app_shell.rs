@@ -14,11 +14,16 @@ fn assert_correct_result(checksum: Option<f64>) {
     );
 }
 
-/// Opens the app in `mode` and checks the backend it reports and its self-test result.
-async fn assert_page_computes_on(mode: ComputeMode, backend: &str, label: &str) {
+/// Opens the app in `mode` (at its address with `query`) and checks the backend it reports,
+/// that its status line says `label`, and its self-test result.
+async fn assert_page_computes_on(mode: ComputeMode, query: &str, backend: &str, label: &str) {
     let server = StaticServer::start(&dist_dir());
     let browser = Browser::launch(mode).await;
-    browser.client.goto(&server.url()).await.unwrap();
+    browser
+        .client
+        .goto(&format!("{}{query}", server.url()))
+        .await
+        .unwrap();
     let status = wait_for_compute_status(&browser.client).await;
     println!("page says: {}", status.text);
     assert_eq!(status.state, "ready", "{}", status.text);
@@ -29,14 +34,22 @@ async fn assert_page_computes_on(mode: ComputeMode, backend: &str, label: &str) 
 }
 
 #[tokio::test]
-async fn with_webgpu_the_page_computes_on_webgpu() {
+async fn asked_for_webgpu_the_page_computes_on_webgpu() {
     // Debian's headless Chromium offers WebGPU through SwiftShader.
-    assert_page_computes_on(ComputeMode::WebGpu, "webgpu", "swiftshader").await;
+    let mode = ComputeMode::WebGpu;
+    assert_page_computes_on(mode, mode.query(), "webgpu", "swiftshader").await;
+}
+
+#[tokio::test]
+async fn left_to_choose_the_page_prefers_the_cpu_to_a_software_adapter_and_says_why() {
+    let label = "is a software renderer, slower than the CPU path";
+    assert_page_computes_on(ComputeMode::WebGpu, "", "cpu", label).await;
 }
 
 #[tokio::test]
 async fn without_webgpu_the_page_falls_back_to_the_cpu() {
-    assert_page_computes_on(ComputeMode::Cpu, "cpu", "CPU (flex)").await;
+    let label = "Why: this browser offers no usable WebGPU adapter";
+    assert_page_computes_on(ComputeMode::Cpu, "", "cpu", label).await;
 }
 
 #[tokio::test]

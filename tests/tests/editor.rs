@@ -313,3 +313,35 @@ e2e::in_both_modes!(
     webgpu_a_sketch_prompts_its_slot,
     cpu_a_sketch_prompts_its_slot
 );
+
+#[tokio::test]
+async fn when_the_gpu_device_is_lost_the_page_moves_to_the_cpu_and_keeps_the_design() {
+    let page = EditorPage::open(ComputeMode::WebGpu).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    page.click_and_repredict("#slot-toggle-3").await;
+    let before = page.slots().await;
+    assert!(!before.contains(&3), "{before:?}");
+
+    page.watch_scan_status().await;
+    page.script("globalThis.ptGpuDevices.forEach(d => d.destroy()); return true;")
+        .await;
+    let script = r#"const el = document.getElementById("compute-status");
+                    return el.dataset.backend === "cpu" ? el.textContent : null;"#;
+    let status = wait_for_value(page.client(), script, Duration::from_secs(60)).await;
+    assert!(
+        status.as_str().unwrap().contains("GPU device was lost"),
+        "{status}"
+    );
+    page.wait_for_work_done().await;
+    assert_eq!(page.slots().await, before, "the design is kept");
+
+    page.click_and_repredict("#slot-toggle-4").await;
+    let after = page.slots().await;
+    assert!(
+        !after.contains(&4),
+        "the CPU predicts the next edit: {after:?}"
+    );
+    page.click_and_repredict("#undo").await;
+    assert_eq!(page.slots().await, before, "undo still works");
+    page.close().await;
+}

@@ -1,5 +1,6 @@
-//! The whole flow offline: after one visit, with the app's server stopped, a sample opens and is
-//! predicted, an edit predicts it again, exports download and a share link opens the design.
+//! The whole flow offline: after one visit in which a sample was opened, with the app's server
+//! stopped, the sample opens again and is predicted, an edit predicts it again, exports download
+//! and a share link opens the design; a sample never opened says it needs the network once.
 
 use e2e::ComputeMode;
 use e2e::downloads::downloaded;
@@ -14,6 +15,23 @@ async fn after_one_visit_the_whole_flow_works_with_the_server_stopped() {
     let dir = tempfile::tempdir().unwrap();
     let mut page = EditorPage::open_with(ComputeMode::Cpu, "", Some(dir.path())).await;
     wait_for_service_worker(page.client()).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    let cached = page
+        .script(
+            r#"return (async () => {
+                 const names = [];
+                 for (const key of await caches.keys()) {
+                   for (const r of await (await caches.open(key)).keys()) names.push(r.url);
+                 }
+                 return names.filter(u => u.includes("/samples/")).map(u => u.split("/").pop());
+               })();"#,
+        )
+        .await;
+    assert_eq!(
+        cached,
+        serde_json::json!(["tee.glb"]),
+        "only the opened sample is kept"
+    );
     page.stop_server();
 
     page.client().refresh().await.unwrap();
@@ -50,5 +68,10 @@ async fn after_one_visit_the_whole_flow_works_with_the_server_stopped() {
     assert_eq!(status.state, "ready", "{}", status.text);
     page.wait_for_scan_state("ready").await;
     page.wait_for_slots(&SLEEVELESS).await;
+
+    page.click("button[data-sample='skirt_2_panels']").await;
+    page.wait_for_text("#message", "could not be loaded").await;
+    let (kind, text) = page.wait_for_message().await;
+    assert_eq!(kind, "error", "{text}");
     page.close().await;
 }

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Trunk post-build hook: writes the list of every built file and a content version into sw.js.
+# Trunk post-build hook: writes the list of the built files to precache and a content version
+# (of every built file) into sw.js.
 set -euo pipefail
 cd "${TRUNK_STAGING_DIR:?must run as a Trunk hook}"
 mapfile -t files < <(find . -type f ! -name sw.js -printf '%P\n' | LC_ALL=C sort)
 version=$(sha256sum "${files[@]}" | sha256sum | cut -c1-16)
-list=$(printf '"%s",' "${files[@]}")
+# The samples are cached when first opened, not on the first visit (they are 2 MB in all).
+mapfile -t precached < <(printf '%s\n' "${files[@]}" | grep -v '^samples/')
+list=$(printf '"%s",' "${precached[@]}")
 sed -i \
   -e "s|^const VERSION = .*;|const VERSION = \"${version}\";|" \
   -e "s|^const PRECACHE = .*;|const PRECACHE = [${list%,}];|" \
   sw.js
 grep -q "\"${version}\"" sw.js || { echo "sw.js was not rewritten" >&2; exit 1; }
-echo "service worker version ${version}: ${#files[@]} files precached"
+echo "service worker version ${version}: ${#precached[@]} of ${#files[@]} files precached"

@@ -1,7 +1,8 @@
 //! The app shell: the header, the compute status line and the editor.
 
 use crate::editor::Editor;
-use crate::startup::{Startup, start_compute};
+use crate::gpu_loss::on_gpu_device_lost;
+use crate::startup::{Startup, after_gpu_loss, start_compute};
 use leptos::prelude::*;
 
 /// The whole page.
@@ -9,6 +10,9 @@ use leptos::prelude::*;
 pub fn App() -> impl IntoView {
     let startup = RwSignal::new(Startup::Pending);
     provide_context(startup);
+    on_gpu_device_lost(move |reason| {
+        leptos::task::spawn_local(async move { startup.set(after_gpu_loss(&reason).await) });
+    });
     leptos::task::spawn_local(async move { startup.set(start_compute().await) });
     view! {
         <header class="app-header">
@@ -34,7 +38,7 @@ fn ComputeStatus(startup: RwSignal<Startup>) -> impl IntoView {
                 data-state=state.state_name()
                 data-backend=state.backend_name()
                 data-checksum=state.checksum_text()
-                title=state.fallback_reason()
+                title=state.why()
             >
                 {state.to_string()}
             </p>

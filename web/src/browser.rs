@@ -1,6 +1,6 @@
 //! Small helpers over the browser's APIs: reading files, fetching the app's own files, yielding.
 
-use js_sys::{Promise, Uint8Array};
+use js_sys::{Function, Promise, Reflect, Uint8Array};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_futures::JsFuture;
 
@@ -49,12 +49,39 @@ async fn fetch(url: &str) -> Result<web_sys::Response, String> {
 
 /// Lets the browser handle input and paint before the next heavy step.
 pub async fn yield_to_browser() {
+    sleep_ms(0).await;
+}
+
+/// Waits `ms` milliseconds on the global timer (the window's, or a worker's).
+pub async fn sleep_ms(ms: i32) {
     let promise = Promise::new(&mut |resolve, _| {
-        if let Some(window) = web_sys::window() {
-            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 0);
+        let set_timeout = Reflect::get(&js_sys::global(), &"setTimeout".into())
+            .ok()
+            .and_then(|f| f.dyn_into::<Function>().ok());
+        match set_timeout {
+            Some(set_timeout) => {
+                let _ = set_timeout.call2(&JsValue::NULL, &resolve, &ms.into());
+            }
+            None => {
+                let _ = resolve.call0(&JsValue::NULL);
+            }
         }
     });
     let _ = JsFuture::from(promise).await;
+}
+
+/// Waits until the browser has drawn the page as it stands: the next animation frame, and
+/// then the task after it, by which time style, layout and paint of that frame are done.
+pub async fn after_paint() {
+    let promise = Promise::new(&mut |resolve, _| {
+        let frame =
+            web_sys::window().and_then(|window| window.request_animation_frame(&resolve).ok());
+        if frame.is_none() {
+            let _ = resolve.call0(&JsValue::NULL);
+        }
+    });
+    let _ = JsFuture::from(promise).await;
+    yield_to_browser().await;
 }
 
 fn describe(error: &JsValue) -> String {

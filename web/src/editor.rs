@@ -10,14 +10,14 @@ use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
 use predict::{Device, EncodedScan, PredictedPattern};
 
-use crate::browser::yield_to_browser;
+use crate::browser::{after_paint, yield_to_browser};
 use crate::editor_state::EditorState;
 use crate::export_buttons::{ExportButtons, ExportSettings};
 use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
 use crate::pattern_view::PatternView;
 use crate::placed_outlines::placed_outlines;
-use crate::prediction::{Network, network, network_loaded};
+use crate::prediction::{Network, forget_network, network, network_loaded};
 use crate::progress::{Progress, ScanStatus, Step};
 use crate::prompt_box::PromptBox;
 use crate::scan_source::{OpenedScan, ScanOpener, ScanSource, open_scan};
@@ -26,6 +26,7 @@ use crate::share_link::{ShareLink, design_fragment, open_fragment, share};
 use crate::sketch_pad::SketchPad;
 use crate::slot_toggles::SlotToggles;
 use crate::startup::Startup;
+use crate::stopwatch::Stopwatch;
 use crate::units::Units;
 
 /// The device chosen at start-up, once it is ready (waiting for it while it is tested).
@@ -42,11 +43,12 @@ async fn start_up_device(startup: Option<RwSignal<Startup>>) -> Result<Device, S
     }
 }
 
-/// Opens `source`, loads the network and predicts the scan's pattern.
+/// Opens `source`, loads the network and predicts the scan's pattern, timing each step on `watch`.
 async fn load(
     source: &ScanSource,
     progress: RwSignal<Progress>,
     startup: Option<RwSignal<Startup>>,
+    watch: &Stopwatch,
 ) -> Result<
     (
         OpenedScan,
@@ -54,7 +56,7 @@ async fn load(
     ),
     String,
 > {
-    let scan = open_scan(source, progress).await?;
+    let scan = open_scan(source, progress, watch).await?;
     progress.set(Progress::Working(Step::Predicting));
     yield_to_browser().await;
     let predicted = async {
@@ -64,8 +66,9 @@ async fn load(
             yield_to_browser().await;
         }
         let network = network(&device).await?;
+        watch.lap("wait for device and weights");
         progress.set(Progress::Working(Step::Predicting));
-        let (encoded, prediction) = network.predict(&scan).await?;
+        let (encoded, prediction) = network.predict(&scan, watch).await?;
         Ok((network, encoded, prediction))
     }
     .await;
@@ -97,7 +100,8 @@ pub fn Editor() -> impl IntoView {
             .unwrap_or_default();
         message.set(None);
         leptos::task::spawn_local(async move {
-            let result = load(&source, progress, startup).await;
+            let watch = Stopwatch::start("prediction");
+            let result = load(&source, progress, startup, &watch).await;
             if !state.with_untracked(|s| s.is_latest_open(ticket)) {
                 return;
             }
@@ -112,6 +116,9 @@ pub fn Editor() -> impl IntoView {
                     state.update(|s| s.open(opened, network, scan_code, prediction));
                     selected.set(None);
                     progress.set(Progress::Ready(summary));
+                    after_paint().await;
+                    watch.lap("draw");
+                    watch.finish();
                 }
                 Ok((opened, Err(why))) => {
                     progress.set(Progress::Ready(format!(
@@ -180,28 +187,24 @@ pub fn Editor() -> impl IntoView {
         if let (Some(Some(before)), Some(now)) = (&previous, &current)
             && before != now
         {
-            let run = state
-                .try_update_untracked(|s| s.begin_reprediction(now.clone()))
-                .flatten();
+            repredict(state, progress, message, now.clone());
+        }
+        current
+    });
+    // The device changed under an open design (the GPU was lost): the scan is encoded again on
+    // the new device and decoded under the instruction as it stands.
+    Effect::new(move |previous: Option<&'static str>| {
+        let backend = startup.map_or("", |s| s.with(Startup::backend_name));
+        if previous == Some("webgpu") && backend == "cpu" {
             leptos::task::spawn_local(async move {
-                let Some(run) = run else {
-                    return;
-                };
-                progress.set(Progress::Working(Step::Predicting));
-                yield_to_browser().await;
-                let result = run.network.repredict(&run.scan, &run.instruction).await;
-                if !state.with_untracked(|s| s.is_latest_reprediction(run.ticket)) {
-                    return;
-                }
-                match result {
-                    Ok(prediction) => {
-                        let summary = format!(
-                            "{} panels predicted under the edited instruction.",
-                            prediction.pattern.panels.len()
-                        );
-                        state.update(|s| s.repredicted(prediction));
-                        progress.set(Progress::Ready(summary));
+                forget_network();
+                match reencode(state, progress, startup).await {
+                    Ok(true) => {
+                        if let Some(now) = state.with_untracked(EditorState::instruction) {
+                            repredict(state, progress, message, now);
+                        }
                     }
+                    Ok(false) => {}
                     Err(why) => {
                         progress.set(Progress::Failed);
                         message.set(Some(Message::error(why)));
@@ -209,7 +212,7 @@ pub fn Editor() -> impl IntoView {
                 }
             });
         }
-        current
+        backend
     });
     let on_edit = Callback::new(move |edit: Edit| {
         state.update(|s| s.edit(edit));
@@ -282,6 +285,74 @@ pub fn Editor() -> impl IntoView {
             </div>
         </section>
     }
+}
+
+/// Decodes the open scan again under `instruction`; only the latest re-prediction lands.
+fn repredict(
+    state: RwSignal<EditorState, LocalStorage>,
+    progress: RwSignal<Progress>,
+    message: RwSignal<Option<Message>>,
+    instruction: Instruction,
+) {
+    let run = state
+        .try_update_untracked(|s| s.begin_reprediction(instruction))
+        .flatten();
+    leptos::task::spawn_local(async move {
+        let Some(run) = run else {
+            return;
+        };
+        let watch = Stopwatch::start("edit");
+        progress.set(Progress::Working(Step::Predicting));
+        yield_to_browser().await;
+        let result = run
+            .network
+            .repredict(&run.scan, &run.instruction, &watch)
+            .await;
+        if !state.with_untracked(|s| s.is_latest_reprediction(run.ticket)) {
+            return;
+        }
+        match result {
+            Ok(prediction) => {
+                let summary = format!(
+                    "{} panels predicted under the edited instruction.",
+                    prediction.pattern.panels.len()
+                );
+                state.update(|s| s.repredicted(prediction));
+                progress.set(Progress::Ready(summary));
+                after_paint().await;
+                watch.lap("draw");
+                watch.finish();
+            }
+            Err(why) => {
+                progress.set(Progress::Failed);
+                message.set(Some(Message::error(why)));
+            }
+        }
+    });
+}
+
+/// Encodes the open scan again on the start-up device, keeping the design; false when no scan
+/// with a design is open.
+async fn reencode(
+    state: RwSignal<EditorState, LocalStorage>,
+    progress: RwSignal<Progress>,
+    startup: Option<RwSignal<Startup>>,
+) -> Result<bool, String> {
+    let Some(scan) = state.with_untracked(|s| s.design().and(s.scan().cloned())) else {
+        return Ok(false);
+    };
+    let watch = Stopwatch::start("re-encode");
+    progress.set(Progress::Working(Step::LoadingWeights));
+    let device = start_up_device(startup).await?;
+    let network = network(&device).await?;
+    let (encoded, _) = network.predict(&scan, &watch).await?;
+    watch.finish();
+    state.update_untracked(|s| {
+        if s.scan() == Some(&scan) {
+            s.reencoded(network, encoded);
+        }
+    });
+    Ok(true)
 }
 
 /// A file name stem from a design's source: letters, digits, `-` and `_` kept, the rest `_`.

@@ -136,6 +136,14 @@ impl EditorState {
         })
     }
 
+    /// The scan encoded again on another device (the GPU was lost): later re-predictions
+    /// decode the new encoding; the design and its history stay as they are.
+    pub fn reencoded(&mut self, network: Rc<Network>, encoded: Rc<EncodedScan>) {
+        if self.editing.is_some() && self.scan.is_some() {
+            self.encoded = Some((network, encoded));
+        }
+    }
+
     /// Whether the re-prediction of `ticket` is still the latest.
     pub fn is_latest_reprediction(&self, ticket: u64) -> bool {
         self.decoding == ticket

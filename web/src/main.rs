@@ -7,6 +7,7 @@ mod download;
 mod editor;
 mod editor_state;
 mod export_buttons;
+mod gpu_loss;
 mod history_buttons;
 mod message;
 mod offline;
@@ -24,6 +25,7 @@ mod share_link;
 mod sketch_pad;
 mod slot_toggles;
 mod startup;
+mod stopwatch;
 mod units;
 
 fn main() {

@@ -5,10 +5,11 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use design::Instruction;
-use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, instruction_prompt};
+use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, Stage, instruction_prompt};
 
 use crate::browser::{fetch_bytes, fetch_text, yield_to_browser};
 use crate::scan_source::OpenedScan;
+use crate::stopwatch::Stopwatch;
 
 /// The trained network on the device chosen at start-up, loaded once per page.
 pub struct Network {
@@ -29,6 +30,12 @@ pub fn network_loaded() -> bool {
     NETWORK.with(|n| n.borrow().is_some())
 }
 
+/// Drops the loaded network, so that the next [`network`] loads it on the device it is given
+/// (after the GPU device was lost).
+pub fn forget_network() {
+    NETWORK.with(|n| *n.borrow_mut() = None);
+}
+
 /// The network, fetching and loading its weights on `device` the first time.
 pub async fn network(device: &Device) -> Result<Rc<Network>, String> {
     if let Some(network) = NETWORK.with(|n| n.borrow().clone()) {
@@ -45,28 +52,39 @@ pub async fn network(device: &Device) -> Result<Rc<Network>, String> {
 
 impl Network {
     /// Encodes `scan` and predicts its pattern: the network votes on which panels the scan has
-    /// (over several views of its cloud), then predicts those panels as if asked for them.
+    /// (over several views of its cloud), then predicts those panels as if asked for them. Each
+    /// step is timed on `watch`, and the browser gets its turn after it.
     pub async fn predict(
         &self,
         scan: &OpenedScan,
+        watch: &Stopwatch,
     ) -> Result<(Rc<EncodedScan>, PredictedPattern), String> {
         let (encoded, predicted) = self
             .predictor
-            .predict_cloud(&scan.points, yield_to_browser)
+            .predict_cloud(&scan.points, lap_and_yield(watch))
             .await
             .map_err(|e| e.to_string())?;
         Ok((Rc::new(encoded), predicted))
     }
 
-    /// The pattern of an encoded scan under `instruction` (decoder only).
+    /// The pattern of an encoded scan under `instruction` (decoder only), timed on `watch`.
     pub async fn repredict(
         &self,
         scan: &EncodedScan,
         instruction: &Instruction,
+        watch: &Stopwatch,
     ) -> Result<PredictedPattern, String> {
         self.predictor
-            .predict(scan, &instruction_prompt(instruction))
+            .predict_paused(scan, &instruction_prompt(instruction), lap_and_yield(watch))
             .await
             .map_err(|e| e.to_string())
+    }
+}
+
+/// The predictor's pause: the step that ended is timed, then the browser gets its turn.
+fn lap_and_yield(watch: &Stopwatch) -> impl AsyncFn(Stage) {
+    async move |stage: Stage| {
+        watch.lap(stage);
+        yield_to_browser().await;
     }
 }

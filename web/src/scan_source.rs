@@ -10,6 +10,7 @@ use wasm_bindgen::JsCast;
 
 use crate::browser::{fetch_bytes, file_bytes, yield_to_browser};
 use crate::progress::{Progress, Step};
+use crate::stopwatch::Stopwatch;
 
 /// Where a scan comes from.
 #[derive(Clone, Debug, PartialEq)]
@@ -116,10 +117,12 @@ pub struct OpenedScan {
     pub notes: Vec<String>,
 }
 
-/// Reads `source` into points, reporting each step on `progress`; the error says why not.
+/// Reads `source` into points, reporting each step on `progress` and timing it on `watch`; the
+/// error says why not.
 pub async fn open_scan(
     source: &ScanSource,
     progress: RwSignal<Progress>,
+    watch: &Stopwatch,
 ) -> Result<OpenedScan, String> {
     let name = source.name();
     progress.set(Progress::Working(Step::Reading));
@@ -129,11 +132,14 @@ pub async fn open_scan(
         ScanSource::Sample(garment) => fetch_bytes(&format!("./samples/{garment}.glb")).await,
     }
     .map_err(|e| format!("Could not open {name}: {e}."))?;
+    watch.lap("read file");
     let mesh =
         scan_import::read_scan(&bytes).map_err(|e| format!("Could not open {name}: {e}."))?;
+    watch.lap("parse mesh");
     progress.set(Progress::Working(Step::Sampling));
     yield_to_browser().await;
     let points = predict::scan_cloud(&mesh, predict::SAMPLING_SEED);
+    watch.lap("sample points");
     Ok(OpenedScan {
         name,
         sample: match source {

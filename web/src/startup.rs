@@ -1,8 +1,15 @@
-//! Start-up: choose the compute device and prove it with the self-test.
+//! Start-up: choose the compute device by speed, not by presence, and prove it with the self-test.
+//!
+//! A GPU must pass the self-test first. A software WebGPU adapter (SwiftShader, what a machine
+//! without GPU drivers offers) is never preferred to the CPU. Otherwise both paths run the same
+//! network-sized step ([`run_speed_probe`]) and the faster one is taken. The page's address can
+//! ask for one path: `?compute=cpu` or `?compute=webgpu`. The status line says why it chose.
 
-use crate::adapter_info::webgpu_adapter_description;
+use crate::adapter_info::webgpu_adapter_info;
+use crate::stopwatch::now;
+use predict::Device;
 use predict::compute::{
-    ComputeBackend, ComputeDevice, SelfTestReport, run_self_test, select_device,
+    ComputeBackend, ComputeDevice, SelfTestReport, run_self_test, run_speed_probe, select_device,
 };
 use std::fmt;
 
@@ -17,6 +24,8 @@ pub enum Startup {
         device: ComputeDevice,
         /// Its self-test result.
         report: SelfTestReport,
+        /// Why this device was chosen, for the user.
+        why: String,
     },
     /// The device could not be used.
     Failed {
@@ -25,6 +34,27 @@ pub enum Startup {
         /// What went wrong, for the user.
         message: String,
     },
+}
+
+/// The compute path the page's address asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Requested {
+    /// `?compute=cpu`.
+    Cpu,
+    /// `?compute=webgpu`.
+    WebGpu,
+}
+
+/// The path a query string (`?compute=webgpu&…`) asks for, if it names one.
+pub fn requested_in(search: &str) -> Option<Requested> {
+    search
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|pair| match pair.split_once('=') {
+            Some(("compute", "cpu")) => Some(Requested::Cpu),
+            Some(("compute", "webgpu")) => Some(Requested::WebGpu),
+            _ => None,
+        })
 }
 
 impl Startup {
@@ -51,20 +81,10 @@ impl Startup {
         }
     }
 
-    /// Why the GPU was not used, for the status line's tooltip, or empty.
-    pub fn fallback_reason(&self) -> String {
+    /// Why the device was chosen, or empty.
+    pub fn why(&self) -> String {
         match self {
-            Startup::Ready {
-                device:
-                    ComputeDevice {
-                        backend:
-                            ComputeBackend::Cpu {
-                                reason: Some(reason),
-                            },
-                        ..
-                    },
-                ..
-            } => reason.clone(),
+            Startup::Ready { why, .. } => why.clone(),
             _ => String::new(),
         }
     }
@@ -82,54 +102,123 @@ impl fmt::Display for Startup {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Startup::Pending => write!(f, "Starting the compute engine…"),
-            Startup::Ready { device, report } => {
+            Startup::Ready {
+                device,
+                report,
+                why,
+            } => {
                 write!(f, "Computing on {}: self-test passed", device.backend)?;
-                write!(f, " (checksum {:.6}).", report.checksum)?;
-                if let ComputeBackend::Cpu { reason: Some(_) } = &device.backend {
-                    write!(f, " This browser offers no usable WebGPU adapter.")?;
-                }
-                Ok(())
+                write!(f, " (checksum {:.6}). Why: {why}.", report.checksum)
             }
             Startup::Failed { message, .. } => write!(f, "Compute unavailable: {message}"),
         }
     }
 }
 
-/// Chooses the device, runs the self-test on it and falls back to the CPU if the GPU fails it.
+/// The path the page's own address asks for.
+fn requested() -> Option<Requested> {
+    let search = web_sys::window()?.location().search().ok()?;
+    requested_in(&search)
+}
+
+/// Chooses the device (see the module's doc) and proves it with the self-test.
 pub async fn start_compute() -> Startup {
-    let mut chosen = select_device().await;
-    if let ComputeBackend::Gpu { adapter } = &mut chosen.backend
-        && let Some(description) = webgpu_adapter_description().await
-    {
-        *adapter = description;
+    let requested = requested();
+    if requested == Some(Requested::Cpu) {
+        return on_cpu("the address asks for it (?compute=cpu)".into()).await;
     }
-    match test_device(chosen).await {
-        Ok(ready) => ready,
-        Err((ComputeBackend::Gpu { adapter }, message)) => {
-            let reason = format!("{adapter} failed the self-test: {message}");
-            test_device(ComputeDevice::cpu(Some(reason)))
-                .await
-                .unwrap_or_else(|(backend, message)| Startup::Failed {
-                    backend: Some(backend),
-                    message,
-                })
+    let mut chosen = select_device().await;
+    let adapter = match &mut chosen.backend {
+        ComputeBackend::Gpu { adapter } => adapter,
+        ComputeBackend::Cpu { reason } => {
+            let why = format!(
+                "this browser offers no usable WebGPU adapter ({})",
+                reason.as_deref().unwrap_or("none")
+            );
+            return on_cpu(why).await;
         }
-        Err((backend, message)) => Startup::Failed {
-            backend: Some(backend),
+    };
+    let info = webgpu_adapter_info().await;
+    if let Some(info) = &info {
+        adapter.clone_from(&info.description);
+    }
+    let adapter = adapter.clone();
+    let report = match test_device(&chosen.device).await {
+        Ok(report) => report,
+        Err(message) => return on_cpu(format!("{adapter} failed the self-test: {message}")).await,
+    };
+    let gpu = |why: String| Startup::Ready {
+        device: chosen.clone(),
+        report: report.clone(),
+        why,
+    };
+    if requested == Some(Requested::WebGpu) {
+        return gpu("the address asks for it (?compute=webgpu)".into());
+    }
+    if info.is_some_and(|info| info.software) {
+        return on_cpu(format!(
+            "the only WebGPU adapter, {adapter}, is a software renderer, slower than the CPU path"
+        ))
+        .await;
+    }
+    match (
+        time_probe(&chosen.device).await,
+        time_probe(&Device::flex()).await,
+    ) {
+        (Ok(gpu_ms), Ok(cpu_ms)) => {
+            let timing = format!(
+                "a network-sized step took {gpu_ms:.0} ms on WebGPU and {cpu_ms:.0} ms on the CPU"
+            );
+            if gpu_ms <= cpu_ms {
+                gpu(timing)
+            } else {
+                on_cpu(timing).await
+            }
+        }
+        (Err(message), _) => on_cpu(format!("{adapter} failed the speed probe: {message}")).await,
+        (Ok(_), Err(_)) => gpu("the CPU failed the speed probe".into()),
+    }
+}
+
+/// The CPU, after the GPU device was lost for `reason`.
+pub async fn after_gpu_loss(reason: &str) -> Startup {
+    on_cpu(format!(
+        "the GPU device was lost ({reason}), so the page moved to the CPU and kept the design"
+    ))
+    .await
+}
+
+/// The CPU, chosen for `why`, once it passes the self-test.
+async fn on_cpu(why: String) -> Startup {
+    let device = ComputeDevice::cpu(Some(why.clone()));
+    match test_device(&device.device).await {
+        Ok(report) => Startup::Ready {
+            device,
+            report,
+            why,
+        },
+        Err(message) => Startup::Failed {
+            backend: Some(device.backend),
             message,
         },
     }
 }
 
-async fn test_device(device: ComputeDevice) -> Result<Startup, (ComputeBackend, String)> {
-    match run_self_test(&device.device).await {
-        Ok(report) if report.passed() => Ok(Startup::Ready { device, report }),
-        Ok(report) => Err((
-            device.backend,
-            format!("result off by {:.2e}", report.max_error),
-        )),
-        Err(message) => Err((device.backend, message)),
+/// The self-test's report when `device` passes it, or what went wrong.
+async fn test_device(device: &Device) -> Result<SelfTestReport, String> {
+    match run_self_test(device).await {
+        Ok(report) if report.passed() => Ok(report),
+        Ok(report) => Err(format!("result off by {:.2e}", report.max_error)),
+        Err(message) => Err(message),
     }
+}
+
+/// Milliseconds the speed probe takes on `device`, after one run that compiles its kernels.
+async fn time_probe(device: &Device) -> Result<f64, String> {
+    run_speed_probe(device).await?;
+    let started = now();
+    run_speed_probe(device).await?;
+    Ok(now() - started)
 }
 
 #[cfg(test)]
@@ -141,7 +230,7 @@ mod tests {
     wasm_bindgen_test_configure!(run_in_browser);
 
     #[wasm_bindgen_test]
-    async fn start_up_computes_the_reference_result() {
+    async fn start_up_prefers_the_cpu_to_a_software_adapter_and_says_so() {
         let startup = start_compute().await;
         let Startup::Ready { report, .. } = &startup else {
             panic!("start-up failed: {startup}");
@@ -149,7 +238,23 @@ mod tests {
         assert!((report.checksum - reference_checksum()).abs() < 1e-3);
         assert_eq!(startup.state_name(), "ready");
         // web/webdriver.json starts Chromium with --enable-unsafe-webgpu (SwiftShader).
-        assert_eq!(startup.backend_name(), "webgpu", "{startup}");
+        assert_eq!(startup.backend_name(), "cpu", "{startup}");
+        assert!(startup.why().contains("software renderer"), "{startup}");
+        assert!(startup.to_string().contains("Why: the only WebGPU adapter"));
+    }
+
+    #[wasm_bindgen_test]
+    async fn the_probe_takes_measurable_time_on_the_cpu() {
+        let ms = time_probe(&Device::flex()).await.unwrap();
+        assert!(ms > 0.0 && ms < 5_000.0, "{ms} ms");
+    }
+
+    #[wasm_bindgen_test]
+    fn the_address_can_ask_for_either_path() {
+        assert_eq!(requested_in("?compute=cpu"), Some(Requested::Cpu));
+        assert_eq!(requested_in("?a=1&compute=webgpu"), Some(Requested::WebGpu));
+        assert_eq!(requested_in("?compute=tpu"), None);
+        assert_eq!(requested_in(""), None);
     }
 
     #[wasm_bindgen_test]

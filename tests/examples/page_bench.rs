@@ -1,0 +1,382 @@
+//! The page's speed and size, from a built `dist/`, beside the native time of the same work.
+//!
+//! In headless Chromium on each compute path (WebGPU is SwiftShader here), the tee sample is
+//! chosen in the file picker `ROUNDS` times (the first also loads the weights), and after each
+//! prediction one sleeve is switched off and on again (two decoder-only edits). The page times
+//! its own steps on the performance timeline (`web/src/stopwatch.rs`: `pt:prediction`,
+//! `pt:edit` and their steps), from the file chosen to the pattern drawn; a `longtask`
+//! observer records every main-thread block of 50 ms or more. Natively, on one thread, the same
+//! file goes through the same steps with the same weights. First-load bytes are the gzipped
+//! sizes of what a first visit fetches: the page's own requests, the service worker's precache
+//! and one sample.
+//!
+//! `cargo run -p e2e --example page_bench [ROUNDS]` after `trunk build` (the README's test
+//! command builds both); `PT_DIST` points it at another build.
+
+use std::cell::RefCell;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+use std::time::Instant;
+
+use design::Instruction;
+use e2e::ComputeMode;
+use e2e::editor::EditorPage;
+use e2e::page::wait_for_value;
+use predict::{Device, PatternPredictor, SAMPLING_SEED, Stage, instruction_prompt, scan_cloud};
+use serde_json::Value;
+
+/// The tee sample's panels.
+const TEE_PANELS: usize = 6;
+/// The slot the edits switch off and on again (a sleeve of the tee).
+const EDITED_SLOT: usize = 3;
+
+/// Targets of the issue on speed and size (CPU path).
+const PREDICTION_TARGET_MS: f64 = 500.0;
+const EDIT_TARGET_MS: f64 = 150.0;
+const BLOCK_TARGET_MS: f64 = 50.0;
+const NATIVE_RATIO_TARGET: f64 = 3.0;
+const FIRST_LOAD_TARGET_BYTES: usize = 4_000_000;
+
+/// One timed task of the page (`prediction` or `edit`): its total and its steps, in ms.
+#[derive(Debug, Default)]
+struct Task {
+    total: f64,
+    steps: Vec<(String, f64)>,
+    longest_block: f64,
+}
+
+/// Per-step times of many runs of one kind of task.
+#[derive(Default)]
+struct Table {
+    order: Vec<String>,
+    times: BTreeMap<String, Vec<f64>>,
+    totals: Vec<f64>,
+    longest_block: f64,
+}
+
+impl Table {
+    fn add(&mut self, task: &Task) {
+        for (step, ms) in &task.steps {
+            if !self.order.contains(step) {
+                self.order.push(step.clone());
+            }
+            self.times.entry(step.clone()).or_default().push(*ms);
+        }
+        self.totals.push(task.total);
+        self.longest_block = self.longest_block.max(task.longest_block);
+    }
+
+    fn print(&self, title: &str) {
+        println!(
+            "  {title}: median {:.0} ms over {} runs",
+            median(&self.totals),
+            self.totals.len()
+        );
+        for step in &self.order {
+            println!("    {step:32} {:7.1} ms", median(&self.times[step]));
+        }
+    }
+}
+
+fn median(times: &[f64]) -> f64 {
+    let mut sorted = times.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.get(sorted.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// Starts recording long tasks (`window.ptLongTasks`: `[start, duration]` pairs).
+async fn watch_long_tasks(page: &EditorPage) {
+    page.script(
+        r#"window.ptLongTasks = [];
+           new PerformanceObserver((list) => {
+             for (const e of list.getEntries()) window.ptLongTasks.push([e.startTime, e.duration]);
+           }).observe({ type: "longtask", buffered: true });
+           return true;"#,
+    )
+    .await;
+}
+
+/// Waits for the page's `pt:<task>` measure, then takes it, its steps and the longest block
+/// within it off the timeline.
+async fn take_task(page: &EditorPage, task: &str) -> Task {
+    let script = format!(
+        r#"const all = performance.getEntriesByType("measure");
+           const whole = all.find(m => m.name === "pt:{task}");
+           if (!whole) return null;
+           const steps = all.filter(m => m.name.startsWith("pt:{task}:"))
+             .map(m => [m.name.slice("pt:{task}:".length), m.duration]);
+           const end = whole.startTime + whole.duration;
+           const blocks = (window.ptLongTasks || [])
+             .filter(([s, d]) => s < end && s + d > whole.startTime).map(([s, d]) => d);
+           performance.clearMeasures();
+           window.ptLongTasks = [];
+           return [whole.duration, steps, Math.max(0, ...blocks)];"#
+    );
+    let value = wait_for_value(page.client(), &script, std::time::Duration::from_secs(90)).await;
+    Task {
+        total: value[0].as_f64().unwrap(),
+        steps: value[1]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| (s[0].as_str().unwrap().to_string(), s[1].as_f64().unwrap()))
+            .collect(),
+        longest_block: value[2].as_f64().unwrap(),
+    }
+}
+
+/// What the page did on one compute path.
+struct PageRun {
+    first: Task,
+    later: Table,
+    edits: Table,
+    fetched: Vec<String>,
+    status: String,
+}
+
+async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
+    let page = EditorPage::open(mode).await;
+    let status = page
+        .script(r#"return document.getElementById("compute-status").textContent;"#)
+        .await
+        .as_str()
+        .unwrap_or_default()
+        .to_string();
+    watch_long_tasks(&page).await;
+    let (mut first, mut later, mut edits) = (None, Table::default(), Table::default());
+    for _ in 0..rounds {
+        page.watch_scan_status().await;
+        page.upload(scan).await;
+        page.wait_for_work_done().await;
+        page.wait_for_panel_count(TEE_PANELS).await;
+        let task = take_task(&page, "prediction").await;
+        match first {
+            None => first = Some(task),
+            Some(_) => later.add(&task),
+        }
+        for count in [TEE_PANELS - 1, TEE_PANELS] {
+            page.click(&format!("#slot-toggle-{EDITED_SLOT}")).await;
+            page.wait_for_panel_count(count).await;
+            edits.add(&take_task(&page, "edit").await);
+        }
+    }
+    let fetched = page
+        .script(
+            r#"return [location.href, ...performance.getEntriesByType("resource").map(r => r.name)];"#,
+        )
+        .await;
+    let origin = page.url();
+    let fetched = fetched
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .filter_map(|url| url.strip_prefix(origin.as_str()).map(str::to_string))
+        .collect();
+    page.close().await;
+    PageRun {
+        first: first.expect("at least one round"),
+        later,
+        edits,
+        fetched,
+        status,
+    }
+}
+
+/// The files a first visit fetches (relative to `dist`): the page's requests, the service
+/// worker and its precache, and `sample`.
+fn first_load_files(dist: &Path, fetched: &[String], sample: &str) -> BTreeSet<String> {
+    let sw = std::fs::read_to_string(dist.join("sw.js")).expect("the built service worker");
+    let precache = sw
+        .lines()
+        .find_map(|l| l.strip_prefix("const PRECACHE = "))
+        .and_then(|l| serde_json::from_str::<Vec<String>>(l.trim_end_matches(';')).ok())
+        .expect("sw.js lists its precache");
+    let mut files: BTreeSet<String> = precache.into_iter().collect();
+    for url in fetched {
+        let path = url
+            .trim_start_matches('/')
+            .split(['?', '#'])
+            .next()
+            .unwrap_or_default();
+        files.insert(if path.is_empty() {
+            "index.html".into()
+        } else {
+            path.to_string()
+        });
+    }
+    files.insert("sw.js".to_string());
+    files.insert(sample.to_string());
+    files.retain(|f| dist.join(f).is_file());
+    files
+}
+
+/// The size of `bytes` gzipped at the highest level (deflate plus gzip's 18-byte frame).
+fn gzipped(bytes: &[u8]) -> usize {
+    miniz_oxide::deflate::compress_to_vec(bytes, 9).len() + 18
+}
+
+/// The same work natively on one thread: read, sample, predict, and the same edits.
+fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
+    let config = std::fs::read_to_string(dist.join("weights/personaltailor.config.json")).unwrap();
+    let weights = std::fs::read(dist.join("weights/personaltailor.bpk")).unwrap();
+    let predictor = PatternPredictor::from_bytes(&config, &weights, Device::flex()).unwrap();
+    let (mut predictions, mut edits) = (Table::default(), Table::default());
+    for _ in 0..rounds {
+        let steps = RefCell::new(Vec::new());
+        let started = Instant::now();
+        let last = RefCell::new(started);
+        let lap = |name: String| {
+            let now = Instant::now();
+            let ms = (now - *last.borrow()).as_secs_f64() * 1e3;
+            steps.borrow_mut().push((name, ms));
+            *last.borrow_mut() = now;
+        };
+        let bytes = std::fs::read(scan).unwrap();
+        lap("read file".into());
+        let mesh = scan_import::read_scan(&bytes).unwrap();
+        lap("parse mesh".into());
+        let cloud = scan_cloud(&mesh, SAMPLING_SEED);
+        lap("sample points".into());
+        let pause = async |stage: Stage| lap(stage.to_string());
+        let recognized = futures_block_on(predictor.recognize(&cloud, &pause)).unwrap();
+        let predicted = futures_block_on(predictor.predict_paused(
+            &recognized.scan,
+            &recognized.prompt(),
+            &pause,
+        ))
+        .unwrap();
+        assert_eq!(predicted.pattern.panels.len(), TEE_PANELS);
+        predictions.add(&Task {
+            total: started.elapsed().as_secs_f64() * 1e3,
+            steps: steps.take(),
+            longest_block: 0.0,
+        });
+        let on = Instruction::from_active(&recognized.found());
+        for instruction in [on.switched(EDITED_SLOT, false), on.clone()] {
+            let started = Instant::now();
+            *last.borrow_mut() = started;
+            let prompt = instruction_prompt(&instruction);
+            futures_block_on(predictor.predict_paused(&recognized.scan, &prompt, &pause)).unwrap();
+            edits.add(&Task {
+                total: started.elapsed().as_secs_f64() * 1e3,
+                steps: steps.take(),
+                longest_block: 0.0,
+            });
+        }
+    }
+    (predictions, edits)
+}
+
+/// Runs a future that never waits on anything outside itself (flex computes synchronously).
+fn futures_block_on<F: std::future::Future>(future: F) -> F::Output {
+    let waker = std::task::Waker::noop();
+    let mut context = std::task::Context::from_waker(waker);
+    let mut future = std::pin::pin!(future);
+    loop {
+        if let std::task::Poll::Ready(output) = future.as_mut().poll(&mut context) {
+            return output;
+        }
+    }
+}
+
+fn verdict(met: bool) -> &'static str {
+    if met { "met" } else { "NOT met" }
+}
+
+fn main() {
+    // SAFETY: no other thread exists yet. One thread natively, as the page has.
+    unsafe { std::env::set_var("RAYON_NUM_THREADS", "1") };
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime")
+        .block_on(bench());
+}
+
+async fn bench() {
+    let rounds: usize = std::env::args()
+        .nth(1)
+        .and_then(|r| r.parse().ok())
+        .unwrap_or(4)
+        .max(2);
+    // Chromium takes only canonical paths for the file picker.
+    let dist = e2e::dist_dir().canonicalize().expect("the built app");
+    let scan = dist.join("samples/tee.glb");
+    println!("page_bench: {} rounds on {}", rounds, dist.display());
+
+    let mut cpu = None;
+    for (mode, name) in [(ComputeMode::Cpu, "cpu"), (ComputeMode::WebGpu, "webgpu")] {
+        let run = run_page(mode, &scan, rounds).await;
+        println!("\npage, {name} mode: {}", run.status);
+        println!(
+            "  first prediction (weights loaded too): {:.0} ms",
+            run.first.total
+        );
+        for (step, ms) in &run.first.steps {
+            println!("    {step:32} {ms:7.1} ms");
+        }
+        run.later.print("later predictions");
+        run.edits.print("edits (one sleeve off or on)");
+        println!(
+            "  longest main-thread block: {:.0} ms",
+            run.later
+                .longest_block
+                .max(run.edits.longest_block)
+                .max(run.first.longest_block)
+        );
+        if mode == ComputeMode::Cpu {
+            cpu = Some(run);
+        }
+    }
+    let cpu = cpu.expect("the CPU run");
+
+    let (native, native_edits) = run_native(&dist, &scan, rounds);
+    println!("\nnative, one thread (flex), the same file and weights:");
+    native.print("predictions");
+    native_edits.print("edits");
+
+    let files = first_load_files(&dist, &cpu.fetched, "samples/tee.glb");
+    let mut first_load = 0;
+    println!("\nfirst load, gzipped:");
+    for file in &files {
+        let bytes = std::fs::read(dist.join(file)).unwrap();
+        let size = gzipped(&bytes);
+        first_load += size;
+        if size > 50_000 {
+            println!("  {file:48} {:9} B raw {:9} B gzipped", bytes.len(), size);
+        }
+    }
+    println!("  {} files, {first_load} B gzipped in all", files.len());
+
+    let prediction = median(&cpu.later.totals);
+    let edit = median(&cpu.edits.totals);
+    let block = cpu.later.longest_block.max(cpu.edits.longest_block);
+    let ratio = prediction / median(&native.totals);
+    let edit_ratio = edit / median(&native_edits.totals);
+    println!("\ntargets (CPU path):");
+    println!(
+        "  page prediction {prediction:.0} ms <= {PREDICTION_TARGET_MS} ms: {}",
+        verdict(prediction <= PREDICTION_TARGET_MS)
+    );
+    println!(
+        "  page edit {edit:.0} ms <= {EDIT_TARGET_MS} ms: {}",
+        verdict(edit <= EDIT_TARGET_MS)
+    );
+    println!(
+        "  longest block {block:.0} ms <= {BLOCK_TARGET_MS} ms: {}",
+        verdict(block <= BLOCK_TARGET_MS)
+    );
+    println!(
+        "  page / native, prediction {ratio:.1}x <= {NATIVE_RATIO_TARGET}x: {}",
+        verdict(ratio <= NATIVE_RATIO_TARGET)
+    );
+    println!(
+        "  page / native, edit {edit_ratio:.1}x <= {NATIVE_RATIO_TARGET}x: {}",
+        verdict(edit_ratio <= NATIVE_RATIO_TARGET)
+    );
+    println!(
+        "  first load {first_load} B <= {FIRST_LOAD_TARGET_BYTES} B: {}",
+        verdict(first_load <= FIRST_LOAD_TARGET_BYTES)
+    );
+}
