@@ -21,9 +21,9 @@ use std::time::Instant;
 use design::Instruction;
 use e2e::ComputeMode;
 use e2e::editor::EditorPage;
-use e2e::page::wait_for_value;
+use e2e::page::{devtools, wait_for_value};
 use predict::{Device, PatternPredictor, SAMPLING_SEED, Stage, instruction_prompt, scan_cloud};
-use serde_json::Value;
+use serde_json::{Value, json};
 
 /// The tee sample's panels.
 const TEE_PANELS: usize = 6;
@@ -108,9 +108,12 @@ async fn take_task(page: &EditorPage, task: &str) -> Task {
            const end = whole.startTime + whole.duration;
            const blocks = (window.ptLongTasks || [])
              .filter(([s, d]) => s < end && s + d > whole.startTime).map(([s, d]) => d);
+           const drawing = all.filter(m => m.name.startsWith("pt:draw:")
+               && m.startTime >= whole.startTime && m.startTime <= end)
+             .map(m => [m.name.slice(3), m.duration]);
            performance.clearMeasures();
            window.ptLongTasks = [];
-           return [whole.duration, steps, Math.max(0, ...blocks)];"#
+           return [whole.duration, steps.concat(drawing), Math.max(0, ...blocks)];"#
     );
     let value = wait_for_value(page.client(), &script, std::time::Duration::from_secs(90)).await;
     Task {
@@ -123,6 +126,66 @@ async fn take_task(page: &EditorPage, task: &str) -> Task {
             .collect(),
         longest_block: value[2].as_f64().unwrap(),
     }
+}
+
+/// Runs one more edit under the DevTools sampling profiler and prints where the page's thread
+/// spent that time, by function (self time), the top entries first.
+async fn profile_one_edit(page: &EditorPage) {
+    let client = page.client();
+    devtools(client, "Profiler.enable", json!({})).await;
+    devtools(
+        client,
+        "Profiler.setSamplingInterval",
+        json!({ "interval": 200 }),
+    )
+    .await;
+    devtools(client, "Profiler.start", json!({})).await;
+    page.click(&format!("#slot-toggle-{EDITED_SLOT}")).await;
+    page.wait_for_panel_count(TEE_PANELS - 1).await;
+    let task = take_task(page, "edit").await;
+    let profile = devtools(client, "Profiler.stop", json!({})).await["profile"].clone();
+    let mut names = BTreeMap::new();
+    for node in profile["nodes"].as_array().into_iter().flatten() {
+        let frame = &node["callFrame"];
+        let name = frame["functionName"].as_str().unwrap_or_default();
+        let name = if name.is_empty() { "(anonymous)" } else { name };
+        let file = frame["url"]
+            .as_str()
+            .unwrap_or_default()
+            .rsplit('/')
+            .next()
+            .unwrap_or_default();
+        names.insert(
+            node["id"].as_i64().unwrap_or_default(),
+            format!("{name} [{file}]"),
+        );
+    }
+    let mut self_ms: BTreeMap<String, f64> = BTreeMap::new();
+    let samples = profile["samples"].as_array().cloned().unwrap_or_default();
+    let deltas = profile["timeDeltas"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
+    for (sample, delta) in samples.iter().zip(deltas.iter().skip(1).chain([&json!(0)])) {
+        let name = names
+            .get(&sample.as_i64().unwrap_or_default())
+            .cloned()
+            .unwrap_or_default();
+        *self_ms.entry(name).or_default() += delta.as_f64().unwrap_or_default() / 1e3;
+    }
+    let mut ranked: Vec<(String, f64)> = self_ms.into_iter().collect();
+    ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
+    println!(
+        "  profile of one more edit ({:.0} ms), self time on the page's thread:",
+        task.total
+    );
+    for (name, ms) in ranked.iter().take(18) {
+        let name: String = name.chars().take(110).collect();
+        println!("    {ms:7.1} ms  {name}");
+    }
+    page.click(&format!("#slot-toggle-{EDITED_SLOT}")).await;
+    page.wait_for_panel_count(TEE_PANELS).await;
+    take_task(page, "edit").await;
 }
 
 /// What the page did on one compute path.
@@ -159,6 +222,9 @@ async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
             page.wait_for_panel_count(count).await;
             edits.add(&take_task(&page, "edit").await);
         }
+    }
+    if mode == ComputeMode::Cpu {
+        profile_one_edit(&page).await;
     }
     let fetched = page
         .script(

@@ -85,3 +85,41 @@ pub async fn cache_names(client: &Client) -> Vec<String> {
         })
         .unwrap_or_default()
 }
+
+/// A DevTools command through ChromeDriver's `goog/cdp/execute` endpoint.
+#[derive(Debug)]
+struct DevToolsCommand {
+    method: String,
+    params: Value,
+}
+
+impl fantoccini::wd::WebDriverCompatibleCommand for DevToolsCommand {
+    fn endpoint(
+        &self,
+        base_url: &url::Url,
+        session_id: Option<&str>,
+    ) -> Result<url::Url, url::ParseError> {
+        base_url.join(&format!(
+            "session/{}/goog/cdp/execute",
+            session_id.unwrap_or_default()
+        ))
+    }
+
+    fn method_and_body(&self, _: &url::Url) -> (http::Method, Option<String>) {
+        let body = serde_json::json!({ "cmd": self.method, "params": self.params });
+        (http::Method::POST, Some(body.to_string()))
+    }
+}
+
+/// Runs the Chrome DevTools Protocol `method` with `params` on the page and returns its result
+/// (e.g. `Profiler.start`; see <https://chromedevtools.github.io/devtools-protocol/>).
+pub async fn devtools(client: &Client, method: &str, params: Value) -> Value {
+    let command = DevToolsCommand {
+        method: method.to_string(),
+        params,
+    };
+    client
+        .issue_cmd(command)
+        .await
+        .unwrap_or_else(|e| panic!("DevTools {method} failed: {e}"))
+}

@@ -323,7 +323,8 @@ async fn when_the_gpu_device_is_lost_the_page_moves_to_the_cpu_and_keeps_the_des
     assert!(!before.contains(&3), "{before:?}");
 
     page.watch_scan_status().await;
-    page.script("globalThis.ptGpuDevices.forEach(d => d.destroy()); return true;")
+    // What a driver reset does, asked of the network worker (web/src/worker_protocol.rs).
+    page.script(r#"globalThis.ptNetworkWorker.postMessage({ json: '"LoseGpu"' }); return true;"#)
         .await;
     let script = r#"const el = document.getElementById("compute-status");
                     return el.dataset.backend === "cpu" ? el.textContent : null;"#;

@@ -1,46 +1,51 @@
-//! The app shell: the header, the compute status line and the editor.
+//! The app shell: the header, the compute status line (from the network worker) and the editor.
 
 use crate::editor::Editor;
-use crate::gpu_loss::on_gpu_device_lost;
-use crate::startup::{Startup, after_gpu_loss, start_compute};
+use crate::network_client::start_network_worker;
+use crate::startup::{Startup, requested_by_address};
+use crate::worker_protocol::ComputeStatus;
 use leptos::prelude::*;
 
 /// The whole page.
 #[component]
 pub fn App() -> impl IntoView {
-    let startup = RwSignal::new(Startup::Pending);
-    provide_context(startup);
-    on_gpu_device_lost(move |reason| {
-        leptos::task::spawn_local(async move { startup.set(after_gpu_loss(&reason).await) });
-    });
-    leptos::task::spawn_local(async move { startup.set(start_compute().await) });
+    let status = RwSignal::new(Startup::Pending.status());
+    provide_context(status);
+    if let Err(why) = start_network_worker(requested_by_address(), move |s| status.set(s)) {
+        status.set(ComputeStatus {
+            state: "failed".into(),
+            text: format!("Compute unavailable: {why}."),
+            ..ComputeStatus::default()
+        });
+    }
     view! {
         <header class="app-header">
             <h1>"PersonalTailor"</h1>
             <p class="tagline">"Sewing patterns from 3D garment scans, computed on your device."</p>
         </header>
         <main>
-            <ComputeStatus startup=startup />
+            <ComputeStatusLine status=status />
             <Editor />
         </main>
     }
 }
 
-/// One line telling which compute backend was chosen and whether its self-test passed.
+/// One line telling which compute backend the network worker chose and whether its self-test
+/// passed.
 #[component]
-fn ComputeStatus(startup: RwSignal<Startup>) -> impl IntoView {
+fn ComputeStatusLine(status: RwSignal<ComputeStatus>) -> impl IntoView {
     move || {
-        let state = startup.get();
+        let status = status.get();
         view! {
             <p
                 id="compute-status"
                 class="status"
-                data-state=state.state_name()
-                data-backend=state.backend_name()
-                data-checksum=state.checksum_text()
-                title=state.why()
+                data-state=status.state
+                data-backend=status.backend
+                data-checksum=status.checksum
+                title=status.why
             >
-                {state.to_string()}
+                {status.text}
             </p>
         }
     }

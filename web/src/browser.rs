@@ -12,7 +12,7 @@ pub async fn file_bytes(file: &web_sys::File) -> Result<Vec<u8>, String> {
     Ok(Uint8Array::new(&buffer).to_vec())
 }
 
-/// The bytes of one of the app's own files, e.g. `./samples/tee.glb`.
+/// The bytes of one of the app's own files, e.g. `./samples/tee.glb` (from the page or a worker).
 pub async fn fetch_bytes(url: &str) -> Result<Vec<u8>, String> {
     let response = fetch(url).await?;
     let promise = response
@@ -31,8 +31,15 @@ pub async fn fetch_text(url: &str) -> Result<String, String> {
 }
 
 async fn fetch(url: &str) -> Result<web_sys::Response, String> {
-    let window = web_sys::window().ok_or("no browser window")?;
-    let response = JsFuture::from(window.fetch_with_str(url))
+    let global = js_sys::global();
+    let request = if let Some(window) = global.dyn_ref::<web_sys::Window>() {
+        window.fetch_with_str(url)
+    } else if let Some(worker) = global.dyn_ref::<web_sys::WorkerGlobalScope>() {
+        worker.fetch_with_str(url)
+    } else {
+        return Err("this context cannot fetch".into());
+    };
+    let response = JsFuture::from(request)
         .await
         .map_err(|e| format!("{url} could not be loaded ({})", describe(&e)))?;
     let response: web_sys::Response = response

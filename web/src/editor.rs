@@ -1,78 +1,95 @@
 //! The editor: open a scan, see it in 3D with its predicted pattern, and personalize the design.
 
-use std::rc::Rc;
 use std::sync::Arc;
 
-use design::{Edit, Instruction};
+use design::{Edit, Instruction, SlottedPattern};
 use leptos::ev;
 use leptos::prelude::*;
 use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
-use predict::{Device, EncodedScan, PredictedPattern};
 
 use crate::browser::{after_paint, yield_to_browser};
 use crate::editor_state::EditorState;
 use crate::export_buttons::{ExportButtons, ExportSettings};
 use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
+use crate::network_client::{network_client, next_reply};
 use crate::pattern_view::PatternView;
 use crate::placed_outlines::placed_outlines;
-use crate::prediction::{Network, forget_network, network, network_loaded};
 use crate::progress::{Progress, ScanStatus, Step};
 use crate::prompt_box::PromptBox;
-use crate::scan_source::{OpenedScan, ScanOpener, ScanSource, open_scan};
+use crate::scan_source::{OpenedScan, ScanOpener, ScanSource, scan_bytes};
 use crate::scan_view::ScanView;
 use crate::share_link::{ShareLink, design_fragment, open_fragment, share};
 use crate::sketch_pad::SketchPad;
 use crate::slot_toggles::SlotToggles;
-use crate::startup::Startup;
-use crate::stopwatch::Stopwatch;
+use crate::stopwatch::{Stopwatch, timed};
 use crate::units::Units;
+use crate::worker_protocol::{ComputeStatus, FromWorker, ToWorker, points_from_bytes};
 
-/// The device chosen at start-up, once it is ready (waiting for it while it is tested).
-async fn start_up_device(startup: Option<RwSignal<Startup>>) -> Result<Device, String> {
-    let Some(startup) = startup else {
-        return Ok(Device::flex());
-    };
-    loop {
-        match startup.get_untracked() {
-            Startup::Ready { device, .. } => return Ok(device.device),
-            Startup::Failed { .. } => return Ok(Device::flex()),
-            Startup::Pending => yield_to_browser().await,
-        }
-    }
-}
+/// The step the page records for the time between its own steps and the worker's: posting the
+/// request and its reply, and waiting for the worker's turn.
+const HANDOVER: &str = "worker hand-over";
 
-/// Opens `source`, loads the network and predicts the scan's pattern, timing each step on `watch`.
+/// Opens `source` and has the network worker read, sample and predict it, timing each step on
+/// `watch`: the scan (or why it could not be opened) and its pattern (or why there is none).
 async fn load(
     source: &ScanSource,
     progress: RwSignal<Progress>,
-    startup: Option<RwSignal<Startup>>,
     watch: &Stopwatch,
-) -> Result<
-    (
-        OpenedScan,
-        Result<(Rc<Network>, Rc<EncodedScan>, PredictedPattern), String>,
-    ),
-    String,
-> {
-    let scan = open_scan(source, progress, watch).await?;
-    progress.set(Progress::Working(Step::Predicting));
-    yield_to_browser().await;
-    let predicted = async {
-        let device = start_up_device(startup).await?;
-        if !network_loaded() {
-            progress.set(Progress::Working(Step::LoadingWeights));
-            yield_to_browser().await;
+) -> Result<(OpenedScan, Result<SlottedPattern, String>), String> {
+    let bytes = scan_bytes(source, progress, watch).await?;
+    let client = network_client()?;
+    let id = client.next_id();
+    let mut replies = client.request(id, &ToWorker::Open { id }, Some(&bytes));
+    let mut opened = None;
+    while let Some((reply, bytes)) = next_reply(&mut replies).await {
+        match reply {
+            FromWorker::Step { step, .. } => progress.set(Progress::Working(step)),
+            FromWorker::Sampled { notes, .. } => {
+                let points = points_from_bytes(&bytes.unwrap_or_default());
+                opened = Some(OpenedScan::new(source, points, notes));
+            }
+            FromWorker::Predicted { pattern, laps, .. } => {
+                watch.absorb(&laps, HANDOVER);
+                let scan = opened.ok_or("the worker predicted a scan it never sampled")?;
+                return Ok((scan, pattern.slotted()));
+            }
+            FromWorker::Failed { message, .. } => {
+                return match opened {
+                    Some(scan) => Ok((scan, Err(message))),
+                    None => Err(format!("Could not open {}: {message}.", source.name())),
+                };
+            }
+            FromWorker::Loaded | FromWorker::Status(_) => {}
         }
-        let network = network(&device).await?;
-        watch.lap("wait for device and weights");
-        progress.set(Progress::Working(Step::Predicting));
-        let (encoded, prediction) = network.predict(&scan, watch).await?;
-        Ok((network, encoded, prediction))
     }
-    .await;
-    Ok((scan, predicted))
+    Err("the network worker stopped answering".into())
+}
+
+/// The open scan's pattern under `instruction`, decoded again by the network worker.
+async fn predict_again(
+    instruction: &Instruction,
+    watch: &Stopwatch,
+) -> Result<SlottedPattern, String> {
+    let client = network_client()?;
+    let id = client.next_id();
+    let request = ToWorker::Repredict {
+        id,
+        instruction: instruction.clone(),
+    };
+    let mut replies = client.request(id, &request, None);
+    while let Some((reply, _)) = next_reply(&mut replies).await {
+        match reply {
+            FromWorker::Predicted { pattern, laps, .. } => {
+                watch.absorb(&laps, HANDOVER);
+                return pattern.slotted();
+            }
+            FromWorker::Failed { message, .. } => return Err(message),
+            _ => {}
+        }
+    }
+    Err("the network worker stopped answering".into())
 }
 
 /// What the message line says about a design opened from a link.
@@ -88,7 +105,7 @@ pub fn Editor() -> impl IntoView {
     let state = RwSignal::new_local(EditorState::default());
     let selected = RwSignal::new(None::<String>);
     let sketch_slot = RwSignal::new(0usize);
-    let startup = use_context::<RwSignal<Startup>>();
+    let compute = use_context::<RwSignal<ComputeStatus>>();
     let link = RwSignal::new(String::new());
     let written = StoredValue::new(None::<String>);
     let units = RwSignal::new(Units::Cm);
@@ -101,23 +118,22 @@ pub fn Editor() -> impl IntoView {
         message.set(None);
         leptos::task::spawn_local(async move {
             let watch = Stopwatch::start("prediction");
-            let result = load(&source, progress, startup, &watch).await;
+            let result = load(&source, progress, &watch).await;
             if !state.with_untracked(|s| s.is_latest_open(ticket)) {
                 return;
             }
             match result {
-                Ok((opened, Ok((network, scan_code, prediction)))) => {
+                Ok((opened, Ok(prediction))) => {
                     let summary = format!(
                         "{}: {} panels predicted from {} points.",
                         opened.name,
                         prediction.pattern.panels.len(),
                         opened.points.len()
                     );
-                    state.update(|s| s.open(opened, network, scan_code, prediction));
+                    state.update(|s| s.open(opened, prediction));
                     selected.set(None);
                     progress.set(Progress::Ready(summary));
-                    after_paint().await;
-                    watch.lap("draw");
+                    draw_laps(&watch).await;
                     watch.finish();
                 }
                 Ok((opened, Err(why))) => {
@@ -180,8 +196,9 @@ pub fn Editor() -> impl IntoView {
         }
     });
 
-    let instruction = Memo::new(move |_| state.with(EditorState::instruction));
-    let shown = Memo::new(move |_| state.with(EditorState::shown));
+    let instruction =
+        Memo::new(move |_| timed("draw:instruction", || state.with(EditorState::instruction)));
+    let shown = Memo::new(move |_| timed("draw:shown", || state.with(EditorState::shown)));
     Effect::new(move |previous: Option<Option<Instruction>>| {
         let current = instruction.get();
         if let (Some(Some(before)), Some(now)) = (&previous, &current)
@@ -191,26 +208,17 @@ pub fn Editor() -> impl IntoView {
         }
         current
     });
-    // The device changed under an open design (the GPU was lost): the scan is encoded again on
-    // the new device and decoded under the instruction as it stands.
-    Effect::new(move |previous: Option<&'static str>| {
-        let backend = startup.map_or("", |s| s.with(Startup::backend_name));
-        if previous == Some("webgpu") && backend == "cpu" {
-            leptos::task::spawn_local(async move {
-                forget_network();
-                match reencode(state, progress, startup).await {
-                    Ok(true) => {
-                        if let Some(now) = state.with_untracked(EditorState::instruction) {
-                            repredict(state, progress, message, now);
-                        }
-                    }
-                    Ok(false) => {}
-                    Err(why) => {
-                        progress.set(Progress::Failed);
-                        message.set(Some(Message::error(why)));
-                    }
-                }
-            });
+    // The device changed under an open design (the GPU was lost): the worker encodes the scan
+    // again on the new device, and the pattern is decoded under the instruction as it stands.
+    Effect::new(move |previous: Option<String>| {
+        let backend = compute
+            .map(|c| c.with(|c| c.backend.clone()))
+            .unwrap_or_default();
+        if previous.as_deref() == Some("webgpu")
+            && backend == "cpu"
+            && let Some(now) = state.with_untracked(EditorState::instruction)
+        {
+            repredict(state, progress, message, now);
         }
         backend
     });
@@ -250,7 +258,11 @@ pub fn Editor() -> impl IntoView {
     let outlines = Signal::derive(move || {
         shown.with(|s| {
             s.as_ref()
-                .map(|s| placed_outlines(&s.pattern, |name| s.slot_of(name)))
+                .map(|s| {
+                    timed("draw:placed outlines", || {
+                        placed_outlines(&s.pattern, |name| s.slot_of(name))
+                    })
+                })
                 .unwrap_or_default()
         })
     });
@@ -287,6 +299,15 @@ pub fn Editor() -> impl IntoView {
     }
 }
 
+/// Times the drawing of a new pattern: the page's own work (its reactive updates and DOM
+/// changes, which run before the next task) and then the browser's (style, layout, paint).
+async fn draw_laps(watch: &Stopwatch) {
+    yield_to_browser().await;
+    watch.lap("render");
+    after_paint().await;
+    watch.lap("paint");
+}
+
 /// Decodes the open scan again under `instruction`; only the latest re-prediction lands.
 fn repredict(
     state: RwSignal<EditorState, LocalStorage>,
@@ -303,11 +324,7 @@ fn repredict(
         };
         let watch = Stopwatch::start("edit");
         progress.set(Progress::Working(Step::Predicting));
-        yield_to_browser().await;
-        let result = run
-            .network
-            .repredict(&run.scan, &run.instruction, &watch)
-            .await;
+        let result = predict_again(&run.instruction, &watch).await;
         if !state.with_untracked(|s| s.is_latest_reprediction(run.ticket)) {
             return;
         }
@@ -319,8 +336,7 @@ fn repredict(
                 );
                 state.update(|s| s.repredicted(prediction));
                 progress.set(Progress::Ready(summary));
-                after_paint().await;
-                watch.lap("draw");
+                draw_laps(&watch).await;
                 watch.finish();
             }
             Err(why) => {
@@ -329,30 +345,6 @@ fn repredict(
             }
         }
     });
-}
-
-/// Encodes the open scan again on the start-up device, keeping the design; false when no scan
-/// with a design is open.
-async fn reencode(
-    state: RwSignal<EditorState, LocalStorage>,
-    progress: RwSignal<Progress>,
-    startup: Option<RwSignal<Startup>>,
-) -> Result<bool, String> {
-    let Some(scan) = state.with_untracked(|s| s.design().and(s.scan().cloned())) else {
-        return Ok(false);
-    };
-    let watch = Stopwatch::start("re-encode");
-    progress.set(Progress::Working(Step::LoadingWeights));
-    let device = start_up_device(startup).await?;
-    let network = network(&device).await?;
-    let (encoded, _) = network.predict(&scan, &watch).await?;
-    watch.finish();
-    state.update_untracked(|s| {
-        if s.scan() == Some(&scan) {
-            s.reencoded(network, encoded);
-        }
-    });
-    Ok(true)
 }
 
 /// A file name stem from a design's source: letters, digits, `-` and `_` kept, the rest `_`.

@@ -1,14 +1,11 @@
 //! The editor's state as a plain type, as leptos' TodoMVC keeps its todos: the open scan, the
-//! design being edited, the network's encoding of the scan, and the tickets that let only the
-//! latest open or re-prediction land. The component holds it in one signal and calls its methods.
-
-use std::rc::Rc;
+//! design being edited, whether the network worker holds the scan's encoding, and the tickets
+//! that let only the latest open or re-prediction land. The component holds it in one signal and
+//! calls its methods.
 
 use design::{Design, Edit, Instruction, SlottedPattern, slots_by_panel_name};
 use pattern::classes::PANEL_CLASS_COUNT;
-use predict::{EncodedScan, PredictedPattern};
 
-use crate::prediction::Network;
 use crate::scan_source::OpenedScan;
 
 /// The design being edited, with each panel's slot.
@@ -18,14 +15,10 @@ struct Editing {
     panel_slots: Vec<(String, usize)>,
 }
 
-/// A re-prediction to run: its ticket, the network and the encoded scan, and the instruction.
+/// A re-prediction to run: its ticket and the instruction.
 pub struct Reprediction {
     /// Only the reprediction holding the latest ticket may land.
     pub ticket: u64,
-    /// The network that encoded the scan.
-    pub network: Rc<Network>,
-    /// The scan's encoding.
-    pub scan: Rc<EncodedScan>,
     /// The instruction to decode under.
     pub instruction: Instruction,
 }
@@ -35,7 +28,8 @@ pub struct Reprediction {
 pub struct EditorState {
     scan: Option<OpenedScan>,
     editing: Option<Editing>,
-    encoded: Option<(Rc<Network>, Rc<EncodedScan>)>,
+    /// Whether the network worker holds the open scan's encoding, so that it can decode again.
+    encoded: bool,
     opening: u64,
     decoding: u64,
 }
@@ -53,13 +47,7 @@ impl EditorState {
     }
 
     /// A scan opened and predicted: its design starts with the predicted panels switched on.
-    pub fn open(
-        &mut self,
-        scan: OpenedScan,
-        network: Rc<Network>,
-        encoded: Rc<EncodedScan>,
-        prediction: PredictedPattern,
-    ) {
+    pub fn open(&mut self, scan: OpenedScan, prediction: SlottedPattern) {
         let mut active = [false; PANEL_CLASS_COUNT];
         for &(_, slot) in &prediction.panel_slots {
             if let Some(on) = active.get_mut(slot) {
@@ -74,14 +62,14 @@ impl EditorState {
             ),
             panel_slots: prediction.panel_slots,
         });
-        self.encoded = Some((network, encoded));
+        self.encoded = true;
         self.scan = Some(scan);
     }
 
     /// A scan opened that the network could not predict: it is shown, with no design.
     pub fn open_without_design(&mut self, scan: OpenedScan) {
         self.editing = None;
-        self.encoded = None;
+        self.encoded = false;
         self.scan = Some(scan);
     }
 
@@ -89,7 +77,7 @@ impl EditorState {
     pub fn restore(&mut self, design: Design) {
         self.opening += 1;
         self.decoding += 1;
-        self.encoded = None;
+        self.encoded = false;
         self.scan = None;
         let panel_slots = slots_by_panel_name(&design.pattern);
         self.editing = Some(Editing {
@@ -127,21 +115,10 @@ impl EditorState {
     /// Starts decoding the scan again under `instruction`, when there is a scan to decode.
     pub fn begin_reprediction(&mut self, instruction: Instruction) -> Option<Reprediction> {
         self.decoding += 1;
-        let (network, scan) = self.encoded.clone()?;
-        Some(Reprediction {
+        self.encoded.then_some(Reprediction {
             ticket: self.decoding,
-            network,
-            scan,
             instruction,
         })
-    }
-
-    /// The scan encoded again on another device (the GPU was lost): later re-predictions
-    /// decode the new encoding; the design and its history stay as they are.
-    pub fn reencoded(&mut self, network: Rc<Network>, encoded: Rc<EncodedScan>) {
-        if self.editing.is_some() && self.scan.is_some() {
-            self.encoded = Some((network, encoded));
-        }
     }
 
     /// Whether the re-prediction of `ticket` is still the latest.
@@ -150,7 +127,7 @@ impl EditorState {
     }
 
     /// The re-predicted pattern replaces the design's, its history kept.
-    pub fn repredicted(&mut self, prediction: PredictedPattern) {
+    pub fn repredicted(&mut self, prediction: SlottedPattern) {
         if let Some(e) = &mut self.editing {
             e.design.pattern = prediction.pattern;
             e.panel_slots = prediction.panel_slots;
@@ -192,6 +169,7 @@ impl EditorState {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scan_source::ScanSource;
     use pattern::classes::{CLASS_SLOTS, class_slot};
     use pattern::templates::template;
     use wasm_bindgen_test::*;
@@ -258,6 +236,27 @@ mod tests {
             "a link opened meanwhile wins"
         );
         let instruction = state.instruction().unwrap();
+        assert!(state.begin_reprediction(instruction).is_none());
+    }
+
+    #[wasm_bindgen_test]
+    fn an_opened_scan_is_predicted_again_until_a_link_replaces_it() {
+        let mut state = EditorState::default();
+        let design = shared_tee();
+        let scan = OpenedScan::new(&ScanSource::Sample("tee"), vec![[0.0; 3]; 4], Vec::new());
+        let predicted = SlottedPattern {
+            panel_slots: slots_by_panel_name(&design.pattern),
+            pattern: design.pattern.clone(),
+        };
+        state.open(scan, predicted);
+        assert_eq!(shown_names(&state).len(), 6);
+        let instruction = state.instruction().unwrap();
+        let run = state
+            .begin_reprediction(instruction.clone())
+            .expect("the worker holds the scan's encoding");
+        assert!(state.is_latest_reprediction(run.ticket));
+        state.restore(design);
+        assert!(!state.is_latest_reprediction(run.ticket));
         assert!(state.begin_reprediction(instruction).is_none());
     }
 }

@@ -18,9 +18,16 @@ export function watch_gpu_devices(onLost) {
   };
   adapter.prototype.ptWatched = true;
 }
+
+export function destroy_gpu_devices() {
+  for (const device of globalThis.ptGpuDevices || []) device.destroy();
+}
 "#)]
 extern "C" {
     fn watch_gpu_devices(on_lost: &Closure<dyn FnMut(String)>);
+
+    /// Destroys every GPU device the page (or worker) asked for, as a driver reset would.
+    pub fn destroy_gpu_devices();
 }
 
 /// Calls `on_lost` with the browser's reason whenever a GPU device the page asked for is lost.

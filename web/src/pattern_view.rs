@@ -10,6 +10,7 @@ use wasm_bindgen::JsCast;
 
 use crate::palette::slot_colour;
 use crate::pattern_sheet::{Sheet, SheetEdge, SheetPanel, build_sheet};
+use crate::stopwatch::timed;
 use crate::units::Units;
 
 /// Zoom step of the buttons and of one wheel notch (100 units).
@@ -43,7 +44,9 @@ pub fn PatternView(
             } else {
                 0.0
             };
-            build_sheet(&p.pattern, |name| p.slot_of(name), allowance)
+            timed("draw:pattern sheet", || {
+                build_sheet(&p.pattern, |name| p.slot_of(name), allowance)
+            })
         })
     });
     let view_box = RwSignal::new(None::<Rect>);
@@ -169,7 +172,11 @@ pub fn PatternView(
                 on:pointerleave=move |_| press.set(None)
                 on:click=on_click
             >
-                {move || sheet.get().map(|s| draw_sheet(&s, units, selected, hovered))}
+                {move || {
+                    sheet.get().map(|s| {
+                        timed("draw:pattern view", || draw_sheet(&s, units, selected, hovered))
+                    })
+                }}
             </svg>
             <p id="edge-info" class="hint">
                 {move || hovered.get().unwrap_or_else(|| "Point at an edge to see its length.".to_string())}

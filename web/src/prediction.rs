@@ -1,5 +1,5 @@
-//! The network in the editor: the committed weights loaded once on the start-up device, a scan
-//! encoded once, and its pattern decoded again under each new instruction.
+//! The network in the network worker: the committed weights loaded once on the start-up device,
+//! a scan encoded once, and its pattern decoded again under each new instruction.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -8,7 +8,6 @@ use design::Instruction;
 use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, Stage, instruction_prompt};
 
 use crate::browser::{fetch_bytes, fetch_text, yield_to_browser};
-use crate::scan_source::OpenedScan;
 use crate::stopwatch::Stopwatch;
 
 /// The trained network on the device chosen at start-up, loaded once per page.
@@ -51,17 +50,17 @@ pub async fn network(device: &Device) -> Result<Rc<Network>, String> {
 }
 
 impl Network {
-    /// Encodes `scan` and predicts its pattern: the network votes on which panels the scan has
+    /// Encodes a scan's `cloud` and predicts its pattern: the network votes on which panels the scan has
     /// (over several views of its cloud), then predicts those panels as if asked for them. Each
     /// step is timed on `watch`, and the browser gets its turn after it.
     pub async fn predict(
         &self,
-        scan: &OpenedScan,
+        cloud: &[[f32; 3]],
         watch: &Stopwatch,
     ) -> Result<(Rc<EncodedScan>, PredictedPattern), String> {
         let (encoded, predicted) = self
             .predictor
-            .predict_cloud(&scan.points, lap_and_yield(watch))
+            .predict_cloud(cloud, lap_and_yield(watch))
             .await
             .map_err(|e| e.to_string())?;
         Ok((Rc::new(encoded), predicted))

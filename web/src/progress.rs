@@ -3,7 +3,7 @@
 use leptos::prelude::*;
 
 /// The step of opening a scan that is running.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Step {
     /// Reading the file.
     Reading,

@@ -1,6 +1,5 @@
-//! Where a scan comes from and how it is opened: the drop zone, file picker and "Try a sample"
-//! buttons, then the file's bytes, the mesh read from them and the point cloud sampled from it,
-//! with a pause for the browser between the heavy steps.
+//! Where a scan comes from: the drop zone, file picker and "Try a sample" buttons, and the file's
+//! bytes (the network worker reads the mesh from them and samples its point cloud).
 
 use std::sync::Arc;
 
@@ -8,7 +7,7 @@ use leptos::prelude::*;
 use pattern::templates::GARMENT_TYPES;
 use wasm_bindgen::JsCast;
 
-use crate::browser::{fetch_bytes, file_bytes, yield_to_browser};
+use crate::browser::{fetch_bytes, file_bytes};
 use crate::progress::{Progress, Step};
 use crate::stopwatch::Stopwatch;
 
@@ -117,36 +116,34 @@ pub struct OpenedScan {
     pub notes: Vec<String>,
 }
 
-/// Reads `source` into points, reporting each step on `progress` and timing it on `watch`; the
-/// error says why not.
-pub async fn open_scan(
+/// The bytes of `source`'s file, reporting the step on `progress` and timing it on `watch`; the
+/// error says why not. The network worker reads and samples them.
+pub async fn scan_bytes(
     source: &ScanSource,
     progress: RwSignal<Progress>,
     watch: &Stopwatch,
-) -> Result<OpenedScan, String> {
-    let name = source.name();
+) -> Result<Vec<u8>, String> {
     progress.set(Progress::Working(Step::Reading));
-    yield_to_browser().await;
     let bytes = match source {
         ScanSource::File(file) => file_bytes(file).await,
         ScanSource::Sample(garment) => fetch_bytes(&format!("./samples/{garment}.glb")).await,
     }
-    .map_err(|e| format!("Could not open {name}: {e}."))?;
+    .map_err(|e| format!("Could not open {}: {e}.", source.name()))?;
     watch.lap("read file");
-    let mesh =
-        scan_import::read_scan(&bytes).map_err(|e| format!("Could not open {name}: {e}."))?;
-    watch.lap("parse mesh");
-    progress.set(Progress::Working(Step::Sampling));
-    yield_to_browser().await;
-    let points = predict::scan_cloud(&mesh, predict::SAMPLING_SEED);
-    watch.lap("sample points");
-    Ok(OpenedScan {
-        name,
-        sample: match source {
-            ScanSource::Sample(garment) => Some(garment),
-            ScanSource::File(_) => None,
-        },
-        points: Arc::new(points),
-        notes: mesh.notes,
-    })
+    Ok(bytes)
+}
+
+impl OpenedScan {
+    /// The scan of `source` whose sampled points are `points`, with the reader's `notes`.
+    pub fn new(source: &ScanSource, points: Vec<[f32; 3]>, notes: Vec<String>) -> Self {
+        Self {
+            name: source.name(),
+            sample: match source {
+                ScanSource::Sample(garment) => Some(garment),
+                ScanSource::File(_) => None,
+            },
+            points: Arc::new(points),
+            notes,
+        }
+    }
 }

@@ -10,6 +10,7 @@ use wasm_bindgen::JsCast;
 use crate::orbit::{Framing, Orbit};
 use crate::palette::slot_colour;
 use crate::placed_outlines::PlacedOutline;
+use crate::stopwatch::timed;
 
 /// Shades of the points, far to near.
 const DEPTH_SHADES: [&str; 6] = [
@@ -30,7 +31,9 @@ pub fn ScanView(
     Effect::new(move |_| {
         let (points, outlines, orbit) = (points.get(), outlines.get(), orbit.get());
         if let Some(canvas) = canvas.get() {
-            draw(&canvas, &points, &outlines, orbit);
+            timed("draw:scan view", || {
+                draw(&canvas, &points, &outlines, orbit)
+            });
         }
     });
     let on_down = move |ev: web_sys::PointerEvent| {

@@ -7,10 +7,12 @@
 
 use crate::adapter_info::webgpu_adapter_info;
 use crate::stopwatch::now;
+use crate::worker_protocol::ComputeStatus;
 use predict::Device;
 use predict::compute::{
     ComputeBackend, ComputeDevice, SelfTestReport, run_self_test, run_speed_probe, select_device,
 };
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// Where start-up stands, as the status line shows it.
@@ -37,7 +39,7 @@ pub enum Startup {
 }
 
 /// The compute path the page's address asks for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Requested {
     /// `?compute=cpu`.
     Cpu,
@@ -96,6 +98,25 @@ impl Startup {
             _ => String::new(),
         }
     }
+
+    /// The device to compute on: the chosen one, or the CPU when none could be used.
+    pub fn device(&self) -> Device {
+        match self {
+            Startup::Ready { device, .. } => device.device.clone(),
+            _ => Device::flex(),
+        }
+    }
+
+    /// What the page's status line shows of it.
+    pub fn status(&self) -> ComputeStatus {
+        ComputeStatus {
+            state: self.state_name().into(),
+            backend: self.backend_name().into(),
+            checksum: self.checksum_text(),
+            why: self.why(),
+            text: self.to_string(),
+        }
+    }
 }
 
 impl fmt::Display for Startup {
@@ -116,14 +137,14 @@ impl fmt::Display for Startup {
 }
 
 /// The path the page's own address asks for.
-fn requested() -> Option<Requested> {
+pub fn requested_by_address() -> Option<Requested> {
     let search = web_sys::window()?.location().search().ok()?;
     requested_in(&search)
 }
 
-/// Chooses the device (see the module's doc) and proves it with the self-test.
-pub async fn start_compute() -> Startup {
-    let requested = requested();
+/// Chooses the device (see the module's doc), or the `requested` one, and proves it with the
+/// self-test.
+pub async fn start_compute(requested: Option<Requested>) -> Startup {
     if requested == Some(Requested::Cpu) {
         return on_cpu("the address asks for it (?compute=cpu)".into()).await;
     }
@@ -231,7 +252,7 @@ mod tests {
 
     #[wasm_bindgen_test]
     async fn start_up_prefers_the_cpu_to_a_software_adapter_and_says_so() {
-        let startup = start_compute().await;
+        let startup = start_compute(None).await;
         let Startup::Ready { report, .. } = &startup else {
             panic!("start-up failed: {startup}");
         };
@@ -241,6 +262,12 @@ mod tests {
         assert_eq!(startup.backend_name(), "cpu", "{startup}");
         assert!(startup.why().contains("software renderer"), "{startup}");
         assert!(startup.to_string().contains("Why: the only WebGPU adapter"));
+        let status = startup.status();
+        assert_eq!(
+            (status.state.as_str(), status.backend.as_str()),
+            ("ready", "cpu")
+        );
+        assert_eq!(status.checksum, startup.checksum_text());
     }
 
     #[wasm_bindgen_test]

@@ -1,19 +1,23 @@
 //! Where the page's time goes: each step of a prediction or an edit becomes a User Timing
 //! measure on the browser's performance timeline, `pt:<task>:<step>`, and the whole task
 //! `pt:<task>`, so that DevTools and the benchmark (`tests/examples/page_bench.rs`) read the same
-//! table. Times are the timeline's milliseconds (`performance.now()`).
+//! table. Times are the timeline's milliseconds (`performance.now()`). The network worker times
+//! its steps the same way and sends them as [`Lap`]s, which the page puts on its own timeline.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::fmt::Display;
 
 use js_sys::{Function, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
+
+use crate::worker_protocol::Lap;
 
 /// A stopwatch over one task whose laps are recorded as they end.
 pub struct Stopwatch {
     task: &'static str,
     started: f64,
     last: Cell<f64>,
+    laps: RefCell<Vec<Lap>>,
 }
 
 impl Stopwatch {
@@ -24,13 +28,42 @@ impl Stopwatch {
             task,
             started: now,
             last: Cell::new(now),
+            laps: RefCell::new(Vec::new()),
         }
     }
 
     /// Records the step that ends now, timed from the end of the previous one.
     pub fn lap(&self, step: impl Display) {
         let now = now();
+        let step = step.to_string();
         measure(&format!("pt:{}:{step}", self.task), self.last.get(), now);
+        let origin = time_origin();
+        self.laps.borrow_mut().push(Lap {
+            step,
+            start: origin + self.last.get(),
+            end: origin + now,
+        });
+        self.last.set(now);
+    }
+
+    /// The laps so far, in milliseconds since the Unix epoch, to send to the page.
+    pub fn laps(&self) -> Vec<Lap> {
+        self.laps.borrow().clone()
+    }
+
+    /// Records the laps another thread (the network worker) timed for this task, and the time
+    /// between them and this thread's steps as the step `handover`.
+    pub fn absorb(&self, laps: &[Lap], handover: &str) {
+        let origin = time_origin();
+        let mut inside = 0.0;
+        for lap in laps {
+            let name = format!("pt:{}:{}", self.task, lap.step);
+            measure(&name, lap.start - origin, lap.end - origin);
+            inside += lap.end - lap.start;
+        }
+        let now = now();
+        let outside = (now - self.last.get() - inside).max(0.0);
+        measure(&format!("pt:{}:{handover}", self.task), now - outside, now);
         self.last.set(now);
     }
 
@@ -38,6 +71,14 @@ impl Stopwatch {
     pub fn finish(self) {
         measure(&format!("pt:{}", self.task), self.started, now());
     }
+}
+
+/// Runs `work`, recording it as the measure `pt:<name>` (drawing steps: `draw:pattern sheet`).
+pub fn timed<T>(name: &str, work: impl FnOnce() -> T) -> T {
+    let started = now();
+    let result = work();
+    measure(&format!("pt:{name}"), started, now());
+    result
 }
 
 /// The page's `performance` object (the window's, or a worker's).
@@ -52,6 +93,14 @@ pub fn now() -> f64 {
     performance()
         .and_then(|p| p.dyn_into::<web_sys::Performance>().ok())
         .map_or(0.0, |p| p.now())
+}
+
+/// `performance.timeOrigin`: when this thread's timeline starts, in ms since the Unix epoch.
+fn time_origin() -> f64 {
+    performance()
+        .and_then(|p| Reflect::get(&p, &"timeOrigin".into()).ok())
+        .and_then(|t| t.as_f64())
+        .unwrap_or(0.0)
 }
 
 /// `performance.measure(name, { start, end })`; a browser without User Timing records nothing.
