@@ -129,7 +129,8 @@ async fn take_task(page: &EditorPage, task: &str) -> Task {
 }
 
 /// Runs one more edit under the DevTools sampling profiler and prints where the page's thread
-/// spent that time, by function (self time), the top entries first.
+/// spent that time, by function (self time), the top entries first. The built wasm has no
+/// function names unless `PT_KEEP_NAMES=1 trunk build` kept them (web/build/strip-wasm-names.py).
 async fn profile_one_edit(page: &EditorPage) {
     let client = page.client();
     devtools(client, "Profiler.enable", json!({})).await;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Trunk post-build hook: writes the list of the built files to precache and a content version
-# (of every built file) into sw.js.
+# Part of Trunk's post-build hook (post-build.sh): writes the list of the built files to precache
+# and a content version (of every built file) into sw.js.
 set -euo pipefail
 cd "${TRUNK_STAGING_DIR:?must run as a Trunk hook}"
 mapfile -t files < <(find . -type f ! -name sw.js -printf '%P\n' | LC_ALL=C sort)
