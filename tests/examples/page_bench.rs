@@ -284,7 +284,7 @@ fn gzipped(bytes: &[u8]) -> usize {
 }
 
 /// The same work natively on one thread: read, sample, predict, and the same edits.
-fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
+async fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
     let config = std::fs::read_to_string(dist.join("weights/personaltailor.config.json")).unwrap();
     let weights = std::fs::read(dist.join("weights/personaltailor.bpk")).unwrap();
     let predictor = PatternPredictor::from_bytes(&config, &weights, Device::flex()).unwrap();
@@ -306,13 +306,11 @@ fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
         let cloud = scan_cloud(&mesh, SAMPLING_SEED);
         lap("sample points".into());
         let pause = async |stage: Stage| lap(stage.to_string());
-        let recognized = futures_block_on(predictor.recognize(&cloud, &pause)).unwrap();
-        let predicted = futures_block_on(predictor.predict_paused(
-            &recognized.scan,
-            &recognized.prompt(),
-            &pause,
-        ))
-        .unwrap();
+        let recognized = predictor.recognize(&cloud, &pause).await.unwrap();
+        let predicted = predictor
+            .predict_paused(&recognized.scan, &recognized.prompt(), &pause)
+            .await
+            .unwrap();
         assert_eq!(predicted.pattern.panels.len(), TEE_PANELS);
         predictions.add(&Task {
             total: started.elapsed().as_secs_f64() * 1e3,
@@ -324,7 +322,10 @@ fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
             let started = Instant::now();
             *last.borrow_mut() = started;
             let prompt = instruction_prompt(&instruction);
-            futures_block_on(predictor.predict_paused(&recognized.scan, &prompt, &pause)).unwrap();
+            predictor
+                .predict_paused(&recognized.scan, &prompt, &pause)
+                .await
+                .unwrap();
             edits.add(&Task {
                 total: started.elapsed().as_secs_f64() * 1e3,
                 steps: steps.take(),
@@ -333,18 +334,6 @@ fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
         }
     }
     (predictions, edits)
-}
-
-/// Runs a future that never waits on anything outside itself (flex computes synchronously).
-fn futures_block_on<F: std::future::Future>(future: F) -> F::Output {
-    let waker = std::task::Waker::noop();
-    let mut context = std::task::Context::from_waker(waker);
-    let mut future = std::pin::pin!(future);
-    loop {
-        if let std::task::Poll::Ready(output) = future.as_mut().poll(&mut context) {
-            return output;
-        }
-    }
 }
 
 fn verdict(met: bool) -> &'static str {
@@ -398,7 +387,7 @@ async fn bench() {
     }
     let cpu = cpu.expect("the CPU run");
 
-    let (native, native_edits) = run_native(&dist, &scan, rounds);
+    let (native, native_edits) = run_native(&dist, &scan, rounds).await;
     println!("\nnative, one thread (flex), the same file and weights:");
     native.print("predictions");
     native_edits.print("edits");

@@ -196,9 +196,8 @@ pub fn Editor() -> impl IntoView {
         }
     });
 
-    let instruction =
-        Memo::new(move |_| timed("draw:instruction", || state.with(EditorState::instruction)));
-    let shown = Memo::new(move |_| timed("draw:shown", || state.with(EditorState::shown)));
+    let instruction = Memo::new(move |_| state.with(EditorState::instruction));
+    let shown = Memo::new(move |_| state.with(EditorState::shown));
     Effect::new(move |previous: Option<Option<Instruction>>| {
         let current = instruction.get();
         if let (Some(Some(before)), Some(now)) = (&previous, &current)

@@ -172,11 +172,7 @@ pub fn PatternView(
                 on:pointerleave=move |_| press.set(None)
                 on:click=on_click
             >
-                {move || {
-                    sheet.get().map(|s| {
-                        timed("draw:pattern view", || draw_sheet(&s, units, selected, hovered))
-                    })
-                }}
+                {move || sheet.get().map(|s| draw_sheet(&s, units, selected, hovered))}
             </svg>
             <p id="edge-info" class="hint">
                 {move || hovered.get().unwrap_or_else(|| "Point at an edge to see its length.".to_string())}
