@@ -35,6 +35,8 @@ enum Command {
     Train(commands::train::Args),
     /// Evaluate trained weights on the test splits of a dataset.
     Eval(commands::eval::Args),
+    /// Store trained weights with their matrices in 8 bits (a third of the f16 file).
+    Quantize(commands::quantize::Args),
     /// Predict the sewing pattern of a garment scan, optionally personalized by a prompt.
     Predict(commands::predict::Args),
 }
@@ -48,6 +50,7 @@ fn main() -> ExitCode {
         Command::Drape(args) => commands::drape::run(args),
         Command::Datagen(args) => commands::datagen::run(args),
         Command::Train(args) => commands::train::run(args),
+        Command::Quantize(args) => commands::quantize::run(args),
         Command::Eval(args) => commands::eval::run(args),
         Command::Predict(args) => commands::predict::run(args),
     };

@@ -107,3 +107,50 @@ fn a_broken_scan_is_refused_with_its_reason() {
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("truncated"), "{stderr}");
 }
+
+#[test]
+fn quantized_weights_are_about_half_the_file_and_still_predict_the_tee() {
+    let weights =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../public/weights/personaltailor.bpk");
+    let quantized = scratch("int8.bpk");
+    let out = tailor(&[
+        "quantize",
+        weights.to_str().unwrap(),
+        "-o",
+        quantized.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let (full, small) = (
+        std::fs::metadata(&weights).unwrap().len(),
+        std::fs::metadata(&quantized).unwrap().len(),
+    );
+    assert!(small * 10 < full * 6, "{small} B from {full} B");
+    assert!(quantized.with_extension("config.json").exists());
+
+    let json = scratch("tee-int8.json");
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--weights",
+        quantized.to_str().unwrap(),
+        "-o",
+        json.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let pattern = pattern::Pattern::from_json(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let mut names: Vec<&str> = pattern.panels.keys().map(String::as_str).collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "sleeve_lb",
+            "sleeve_lf",
+            "sleeve_rb",
+            "sleeve_rf",
+            "top_back",
+            "top_front"
+        ]
+    );
+}

@@ -4,6 +4,7 @@ pub mod datagen;
 pub mod drape;
 pub mod eval;
 pub mod predict;
+pub mod quantize;
 pub mod render;
 pub mod sample;
 pub mod train;
