@@ -9,6 +9,7 @@ pub mod classes;
 pub mod curve;
 pub mod edge;
 pub mod export;
+pub mod garment_sets;
 pub mod geometry;
 pub mod json;
 pub mod mask;

@@ -3,12 +3,14 @@
 //! its predicted rotation and translation, with the predicted stitches between their edges.
 //! [`PatternPredictor`] is the inference API the command line and the web app share.
 
+mod garment_vote;
 mod instruction_prompt;
 mod outline;
 mod pattern_predictor;
 mod scan_cloud;
 mod stage;
 
+pub use garment_vote::garment_vote;
 pub use instruction_prompt::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};
 pub use pattern_predictor::{

@@ -14,6 +14,7 @@ use pattern::classes::CLASS_SLOTS;
 use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide};
 use serde_json::json;
 
+use crate::garment_vote::garment_vote;
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
 use crate::scan_cloud::PRESENCE_VIEWS;
 use crate::stage::{Stage, no_pause};
@@ -62,9 +63,22 @@ pub struct RecognizedScan {
 }
 
 impl RecognizedScan {
-    /// Whether each slot is voted present.
+    /// Whether each slot is voted present: the garment set the views' confidences make most
+    /// likely ([`garment_vote`]); none when the network sees no garment panel at all.
     pub fn found(&self) -> [bool; model::SLOT_COUNT] {
-        std::array::from_fn(|slot| self.confidences[slot] > DECISION_THRESHOLD)
+        garment_vote(&self.confidences).unwrap_or([false; model::SLOT_COUNT])
+    }
+
+    /// Why the scan gives no pattern, when the network sees no garment panel in it.
+    pub fn nothing_found(&self) -> Option<PredictError> {
+        if self.found().contains(&true) {
+            return None;
+        }
+        let highest = self.confidences.iter().copied().fold(0.0, f32::max);
+        Some(PredictError(format!(
+            "the network sees no garment panel in this scan (no panel kind is more likely there than not; the likeliest is at {:.0}%): is it a garment, and in the units assumed?",
+            100.0 * highest
+        )))
     }
 
     /// The found slots asked for by text: the instruction that predicts the recognized garment.
@@ -157,13 +171,17 @@ impl PatternPredictor {
 
     /// Recognizes a scan's cloud (pausing as [`Self::recognize`] does) and predicts the panels
     /// found, pausing after each step as [`Self::predict_paused`] does; the returned encoding
-    /// serves every later edit.
+    /// serves every later edit. A scan in which the network sees no garment panel is an error
+    /// that says so, never an empty pattern.
     pub async fn predict_cloud(
         &self,
         cloud: &[[f32; 3]],
         pause: impl AsyncFn(Stage),
     ) -> Result<(EncodedScan, PredictedPattern), PredictError> {
         let recognized = self.recognize(cloud, &pause).await?;
+        if let Some(error) = recognized.nothing_found() {
+            return Err(error);
+        }
         let predicted = self
             .predict_paused(&recognized.scan, &recognized.prompt(), &pause)
             .await?;
