@@ -407,7 +407,8 @@ async fn bench() {
 
     let prediction = median(&cpu.later.totals);
     let edit = median(&cpu.edits.totals);
-    let block = cpu.later.longest_block.max(cpu.edits.longest_block);
+    let later_block = cpu.later.longest_block.max(cpu.edits.longest_block);
+    let first_block = cpu.first.longest_block;
     let ratio = prediction / median(&native.totals);
     let edit_ratio = edit / median(&native_edits.totals);
     println!("\ntargets (CPU path):");
@@ -420,8 +421,12 @@ async fn bench() {
         verdict(edit <= EDIT_TARGET_MS)
     );
     println!(
-        "  longest block {block:.0} ms <= {BLOCK_TARGET_MS} ms: {}",
-        verdict(block <= BLOCK_TARGET_MS)
+        "  longest block, later predictions and edits {later_block:.0} ms <= {BLOCK_TARGET_MS} ms: {}",
+        verdict(later_block <= BLOCK_TARGET_MS)
+    );
+    println!(
+        "  longest block, first prediction {first_block:.0} ms <= {BLOCK_TARGET_MS} ms: {}",
+        verdict(first_block <= BLOCK_TARGET_MS)
     );
     println!(
         "  page / native, prediction {ratio:.1}x <= {NATIVE_RATIO_TARGET}x: {}",
