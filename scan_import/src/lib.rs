@@ -1,7 +1,7 @@
 //! Reads a garment scan (.glb or .gltf with embedded buffers) into a mesh and a point cloud in the model's frame.
 //!
 //! [`read_scan`] takes the file's bytes (no file system, so it runs in the browser as well) and
-//! gives a [`ScanMesh`] in centimetres, +Y up, or an [`ImportError`] that says why the file cannot
+//! gives a [`ScanMesh`] in centimetres, +Y up, its widest direction along X, or an [`ImportError`] that says why the file cannot
 //! be used. [`sample_points`] turns the mesh into the point cloud the network reads.
 
 mod accessor;
@@ -12,6 +12,7 @@ mod container;
 mod document;
 mod error;
 mod extensions;
+mod facing;
 mod frame;
 mod garment_check;
 mod limits;

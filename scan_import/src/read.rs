@@ -5,13 +5,14 @@ use crate::collect::collect;
 use crate::container::split;
 use crate::document::parse;
 use crate::error::{ImportError, Measure};
+use crate::facing::face_the_model;
 use crate::frame::to_model_frame;
 use crate::garment_check::{check_counts, check_shape};
 use crate::limits::MAX_FILE_BYTES;
 use crate::mesh::ScanMesh;
 
 /// Reads a .glb, or a .gltf with embedded buffers, into the triangles of every mesh its scene
-/// draws, in cm and +Y up, with notes on what was assumed.
+/// draws, in cm, +Y up and widest left to right, with notes on what was assumed.
 pub fn read_scan(bytes: &[u8]) -> Result<ScanMesh, ImportError> {
     if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(ImportError::TooLarge {
@@ -32,6 +33,7 @@ pub fn read_scan(bytes: &[u8]) -> Result<ScanMesh, ImportError> {
     check_counts(&mesh)?;
     let mut frame_notes = Vec::new();
     to_model_frame(&mut mesh.positions, &mut frame_notes)?;
+    face_the_model(&mut mesh, &mut frame_notes);
     if let Some(bounds) = Bounds::of(&mesh.positions) {
         check_shape(&bounds)?;
     }

@@ -43,7 +43,14 @@ fn every_sample_reads_in_centimetres_y_up() {
         let mesh = read_scan(bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
         let (triangles, lo, hi) = declared(&split(bytes).0);
         assert_eq!(mesh.triangles.len(), triangles, "{name}");
-        assert_eq!(mesh.notes, [METRES, Y_UP], "{name}");
+        assert_eq!(mesh.notes[..2], [METRES, Y_UP], "{name}");
+        // Every sample already runs left to right: none is turned (the bounds below agree).
+        assert_eq!(mesh.notes.len(), 3, "{name}: {:?}", mesh.notes);
+        assert!(
+            mesh.notes[2].starts_with("facing: as in the file"),
+            "{name}: {:?}",
+            mesh.notes
+        );
         let b = mesh.bounds().unwrap();
         assert!(
             close(b.min, lo.map(|c| c * 100.0), 1e-3),
@@ -150,14 +157,14 @@ fn points_and_lines_are_skipped_strips_converted() {
         mesh.triangles.len(),
         read_scan(&bytes).unwrap().triangles.len()
     );
-    assert_eq!(mesh.notes[2], "skipped 1 points or lines primitive(s)");
+    assert_eq!(mesh.notes[3], "skipped 1 points or lines primitive(s)");
 
     let (positions, _) = tube(20, 16);
     let strip: Vec<u32> = (0..16u32 * 19).flat_map(|i| [i, i + 16]).collect();
     let mesh = read_scan(&mesh_glb(&positions, &strip, 5)).unwrap();
     assert_eq!(mesh.triangles.len(), strip.len() - 2);
     assert_eq!(
-        mesh.notes[2],
+        mesh.notes[3],
         "converted 1 triangle strip or fan primitive(s) to triangles"
     );
 
