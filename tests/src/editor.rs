@@ -72,12 +72,24 @@ impl EditorPage {
         self.browser.close().await;
     }
 
-    /// Clicks `#id` (or any CSS selector).
+    /// Clicks `#id` (or any CSS selector), scrolled to the middle of the window first as a user
+    /// would: WebDriver clicks the middle of an element's visible part, which for a panel cut off
+    /// by the window's edge can be a hole in it.
     pub async fn click(&self, selector: &str) {
-        self.client()
+        let element = self
+            .client()
             .find(Locator::Css(selector))
             .await
-            .unwrap_or_else(|e| panic!("no {selector}: {e}"))
+            .unwrap_or_else(|e| panic!("no {selector}: {e}"));
+        let argument = serde_json::to_value(&element).expect("an element is JSON");
+        self.client()
+            .execute(
+                "arguments[0].scrollIntoView({block: 'center', inline: 'center'});",
+                vec![argument],
+            )
+            .await
+            .unwrap_or_else(|e| panic!("{selector} cannot be scrolled to: {e}"));
+        element
             .click()
             .await
             .unwrap_or_else(|e| panic!("{selector} is not clickable: {e}"));
