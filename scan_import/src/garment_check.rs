@@ -36,10 +36,22 @@ pub fn check_counts(mesh: &ScanMesh) -> Result<(), ImportError> {
 
 /// Fails when `bounds` (in cm) are flat or needle-like.
 pub fn check_shape(bounds: &Bounds) -> Result<(), ImportError> {
+    check_sides(bounds, MIN_THICKNESS_CM, "cm")
+}
+
+/// Fails when `bounds` (in the file's units, before any unit is chosen) are flat or
+/// needle-like in proportion.
+pub fn check_proportions(bounds: &Bounds) -> Result<(), ImportError> {
+    check_sides(bounds, 0.0, "in the file's units")
+}
+
+/// Fails when the smallest side of `bounds` is under `min_thickness` or a small share of the
+/// longest, or the middle side is, sizes given in `unit`.
+fn check_sides(bounds: &Bounds, min_thickness: f32, unit: &str) -> Result<(), ImportError> {
     let mut s = bounds.size();
     s.sort_by(f32::total_cmp);
-    let sizes = format!("{:.1} × {:.1} × {:.1} cm", s[2], s[1], s[0]);
-    if s[0] < MIN_THICKNESS_CM.max(MIN_THICKNESS_SHARE * s[2]) {
+    let sizes = format!("{:.1} × {:.1} × {:.1} {unit}", s[2], s[1], s[0]);
+    if s[0] < min_thickness.max(MIN_THICKNESS_SHARE * s[2]) {
         return Err(ImportError::NotGarmentLike(format!("it is flat ({sizes})")));
     }
     if s[1] < MIN_WIDTH_SHARE * s[2] {
@@ -63,7 +75,7 @@ mod tests {
         ScanMesh {
             positions,
             triangles: (1..=n).map(|i| [0, i, i + 1]).collect(),
-            notes: vec![],
+            ..ScanMesh::default()
         }
     }
 

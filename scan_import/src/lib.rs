@@ -1,7 +1,8 @@
 //! Reads a garment scan (.glb or .gltf with embedded buffers) into a mesh and a point cloud in the model's frame.
 //!
 //! [`read_scan`] takes the file's bytes (no file system, so it runs in the browser as well) and
-//! gives a [`ScanMesh`] in centimetres, +Y up, its widest direction along X, or an [`ImportError`] that says why the file cannot
+//! gives a [`ScanMesh`] in centimetres, +Y up, its widest direction along X (its [`Frame`] says
+//! what was assumed; [`read_scan_as`] takes the user's [`FrameChoice`] instead), or an [`ImportError`] that says why the file cannot
 //! be used. [`sample_points`] turns the mesh into the point cloud the network reads.
 
 mod accessor;
@@ -20,11 +21,15 @@ mod mesh;
 mod read;
 mod sample;
 mod scene;
+mod spread;
 mod topology;
+mod unit;
 
 pub use bounds::Bounds;
 pub use error::{Compression, ImportError, Measure};
+pub use frame::{Axis, DIRECTIONS, Direction, Frame, FrameChoice};
 pub use limits::{MAX_FILE_BYTES, MAX_TRIANGLES, MAX_VERTICES};
 pub use mesh::ScanMesh;
-pub use read::read_scan;
+pub use read::{read_scan, read_scan_as};
 pub use sample::sample_points;
+pub use unit::{STANDARD_UNITS, Unit};

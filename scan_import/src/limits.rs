@@ -10,9 +10,5 @@ pub const MAX_VERTICES: u64 = 4_000_000;
 pub const MIN_TRIANGLES: usize = 100;
 /// The fewest vertices a garment scan can have.
 pub const MIN_VERTICES: usize = 50;
-/// The shortest longest side of a garment, in cm.
-pub const MIN_EXTENT_CM: f32 = 20.0;
-/// The longest longest side of a garment, in cm.
-pub const MAX_EXTENT_CM: f32 = 300.0;
 /// The deepest node hierarchy accepted.
 pub const MAX_NODE_DEPTH: usize = 128;

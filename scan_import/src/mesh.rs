@@ -1,6 +1,7 @@
 //! The triangle mesh read from a scan.
 
 use crate::bounds::Bounds;
+use crate::frame::Frame;
 
 /// A scan's triangles in the model's frame: centimetres, +Y up.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -11,6 +12,8 @@ pub struct ScanMesh {
     pub triangles: Vec<[u32; 3]>,
     /// What was assumed while reading (unit, up axis, primitives skipped), one sentence each.
     pub notes: Vec<String>,
+    /// The file's unit and axes, as assumed or chosen.
+    pub frame: Frame,
 }
 
 impl ScanMesh {
@@ -47,7 +50,7 @@ mod tests {
         let m = ScanMesh {
             positions: vec![[0.0; 3], [2.0, 0.0, 0.0], [0.0, 3.0, 0.0]],
             triangles: vec![[0, 1, 2]],
-            notes: vec![],
+            ..ScanMesh::default()
         };
         let c = m.corners([0, 1, 2]).unwrap();
         assert_eq!(triangle_area(c), 3.0);

@@ -5,15 +5,20 @@ use crate::collect::collect;
 use crate::container::split;
 use crate::document::parse;
 use crate::error::{ImportError, Measure};
-use crate::facing::face_the_model;
-use crate::frame::to_model_frame;
-use crate::garment_check::{check_counts, check_shape};
+use crate::frame::{FrameChoice, to_model_frame};
+use crate::garment_check::{check_counts, check_proportions, check_shape};
 use crate::limits::MAX_FILE_BYTES;
 use crate::mesh::ScanMesh;
 
 /// Reads a .glb, or a .gltf with embedded buffers, into the triangles of every mesh its scene
 /// draws, in cm, +Y up and widest left to right, with notes on what was assumed.
 pub fn read_scan(bytes: &[u8]) -> Result<ScanMesh, ImportError> {
+    read_scan_as(bytes, &FrameChoice::default())
+}
+
+/// [`read_scan`] with the unit, up axis, flip or turns of `choice` in place of the reader's
+/// assumptions.
+pub fn read_scan_as(bytes: &[u8], choice: &FrameChoice) -> Result<ScanMesh, ImportError> {
     if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(ImportError::TooLarge {
             measure: Measure::Bytes,
@@ -28,12 +33,14 @@ pub fn read_scan(bytes: &[u8]) -> Result<ScanMesh, ImportError> {
     let mut mesh = ScanMesh {
         positions: soup.positions,
         triangles: soup.triangles,
-        notes: Vec::new(),
+        ..ScanMesh::default()
     };
     check_counts(&mesh)?;
+    if let Some(bounds) = mesh.bounds() {
+        check_proportions(&bounds)?;
+    }
     let mut frame_notes = Vec::new();
-    to_model_frame(&mut mesh.positions, &mut frame_notes)?;
-    face_the_model(&mut mesh, &mut frame_notes);
+    mesh.frame = to_model_frame(&mut mesh, choice, &mut frame_notes)?;
     if let Some(bounds) = Bounds::of(&mesh.positions) {
         check_shape(&bounds)?;
     }

@@ -70,7 +70,7 @@ mod tests {
                 [4, 6, 7],
                 [0, 1, 99],
             ],
-            notes: vec![],
+            ..ScanMesh::default()
         }
     }
 

@@ -5,13 +5,17 @@ mod common;
 use base64::Engine;
 use base64::engine::general_purpose::STANDARD;
 use common::{edited, glb, mesh_glb, sample, samples, split, tube};
+use glam::{Quat, Vec3};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
-use scan_import::{Compression, ImportError, Measure, ScanMesh, read_scan, sample_points};
+use scan_import::{
+    Axis, Compression, Direction, FrameChoice, ImportError, Measure, STANDARD_UNITS, ScanMesh,
+    Unit, read_scan, read_scan_as, sample_points,
+};
 use serde_json::{Value, json};
 
 const METRES: &str = "unit: metres (glTF's standard), converted to centimetres";
-const Y_UP: &str = "up axis: +Y (glTF's standard)";
+const Y_UP: &str = "up axis: +Y";
 
 /// The triangles and the position bounds (in metres) the JSON of a sample declares.
 fn declared(json: &Value) -> (usize, [f32; 3], [f32; 3]) {
@@ -43,7 +47,8 @@ fn every_sample_reads_in_centimetres_y_up() {
         let mesh = read_scan(bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
         let (triangles, lo, hi) = declared(&split(bytes).0);
         assert_eq!(mesh.triangles.len(), triangles, "{name}");
-        assert_eq!(mesh.notes[..2], [METRES, Y_UP], "{name}");
+        assert_eq!(mesh.notes[0], METRES, "{name}");
+        assert!(mesh.notes[1].starts_with(Y_UP), "{name}: {:?}", mesh.notes);
         // Every sample already runs left to right: none is turned (the bounds below agree).
         assert_eq!(mesh.notes.len(), 3, "{name}: {:?}", mesh.notes);
         assert!(
@@ -117,7 +122,7 @@ fn a_scan_in_millimetres_is_rescaled_with_a_note() {
         "{:?}",
         b.notes
     );
-    assert_eq!(b.notes[1], Y_UP);
+    assert!(b.notes[1].starts_with(Y_UP), "{:?}", b.notes);
     for (p, q) in a.positions.iter().zip(&b.positions) {
         assert!(close(*p, *q, 1e-3));
     }
@@ -162,6 +167,111 @@ fn a_scan_turned_about_the_vertical_is_turned_back_left_to_right() {
         };
         assert!(same(1.0) || same(-1.0), "{degrees}°: {:?}", b.notes);
     }
+}
+
+/// The glTF rotation (x, y, z, w) of a turn by `degrees` about `axis`.
+fn quaternion(axis: Vec3, degrees: f32) -> Quat {
+    Quat::from_axis_angle(axis, degrees.to_radians())
+}
+
+#[test]
+fn one_garment_in_five_units_and_seven_orientations_reads_back_the_same() {
+    let bytes = sample("tee");
+    let canonical = read_scan(&bytes).unwrap();
+    // The orientations as the file's node rotation: what turns the garment from the model's
+    // frame into the file's (Z up is a quarter turn about X, taking +Y to +Z).
+    let z_up = quaternion(Vec3::X, 90.0);
+    let orientations = [
+        ("Y up", Quat::IDENTITY, "Y up, front towards +Z"),
+        ("Z up", z_up, "Z up, front towards −Y"),
+        ("yawed 90°", quaternion(Vec3::Y, 90.0), "Y up"),
+        ("yawed 35°", quaternion(Vec3::Y, 35.0), "Y up"),
+        ("yawed -60°", quaternion(Vec3::Y, -60.0), "Y up"),
+        ("Z up, yawed 35°", z_up * quaternion(Vec3::Y, 35.0), "Z up"),
+        (
+            "Z up, yawed -60°",
+            z_up * quaternion(Vec3::Y, -60.0),
+            "Z up",
+        ),
+    ];
+    for unit in STANDARD_UNITS {
+        for (name, rotation, described) in orientations {
+            let scale = 100.0 / unit.cm();
+            let file = edited(&bytes, |j| {
+                j["nodes"][0]["scale"] = json!([scale, scale, scale]);
+                j["nodes"][0]["rotation"] = json!(rotation.to_array());
+            });
+            let mesh = read_scan(&file).unwrap_or_else(|e| panic!("{unit}, {name}: {e}"));
+            let description = mesh.frame.describe();
+            assert_eq!(mesh.frame.unit, unit, "{name}: {description}");
+            assert!(
+                description.starts_with(&format!("read as {unit}, {described}")),
+                "{unit}, {name}: {description}"
+            );
+            // Back as it was, or half way round (the spread cannot tell front from back),
+            // within 2 cm: the sample's own widest direction is a degree off X.
+            let same = |flip: f32| {
+                canonical
+                    .positions
+                    .iter()
+                    .zip(&mesh.positions)
+                    .all(|(p, q)| close([p[0] * flip, p[1], p[2] * flip], *q, 2.0))
+            };
+            assert!(same(1.0) || same(-1.0), "{unit}, {name}: {:?}", mesh.notes);
+        }
+    }
+}
+
+#[test]
+fn the_users_choice_replaces_every_assumption() {
+    let bytes = sample("tee");
+    let canonical = read_scan(&bytes).unwrap();
+    // The tee in decimetres with +X up and its front towards -Z: no reader would guess that.
+    let odd = quaternion(Vec3::Z, -90.0) * quaternion(Vec3::Y, 180.0);
+    let file = edited(&bytes, |j| {
+        j["nodes"][0]["scale"] = json!([10.0, 10.0, 10.0]);
+        j["nodes"][0]["rotation"] = json!(odd.to_array());
+    });
+    let flipped = FrameChoice {
+        unit: Some(Unit::Decimetres),
+        up: Some(Direction::PlusX),
+        flip: true,
+        turns: vec![],
+    };
+    // Two quarter turns about the vertical are the same as the flip.
+    let turned = FrameChoice {
+        flip: false,
+        turns: vec![Axis::Y, Axis::Y],
+        ..flipped.clone()
+    };
+    for choice in [flipped, turned] {
+        let mesh = read_scan_as(&file, &choice).unwrap();
+        for (p, q) in canonical.positions.iter().zip(&mesh.positions) {
+            assert!(close(*p, *q, 1e-2), "{p:?} {q:?}: {:?}", mesh.notes);
+        }
+        assert_eq!(
+            mesh.frame.describe(),
+            "read as decimetres, X up, front towards −Z"
+        );
+    }
+}
+
+#[test]
+fn a_mesh_no_unit_makes_garment_sized_is_refused_with_every_reading() {
+    let (positions, indices) = tube(10, 12);
+    // 0.5 across and 9 tall: a pipe, at any scale.
+    let pipe: Vec<[f32; 3]> = positions
+        .iter()
+        .map(|p| [p[0], p[1] * 15.0, p[2]])
+        .collect();
+    let e = read_scan(&mesh_glb(&pipe, &indices, 4))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("this does not look like a garment: no unit gives it a human size: across × tall × deep, it is 0.500 × 9.000 × 0.500 in the file's units, so 50.000 × 900.000 × 50.000 cm read as metres"),
+        "{e}"
+    );
+    assert!(e.contains("read as inches"), "{e}");
 }
 
 #[test]
@@ -360,7 +470,11 @@ fn sizes_far_from_a_garment_are_refused() {
     let tiny: Vec<[f32; 3]> = positions.iter().map(|p| p.map(|c| c * 1e-4)).collect();
     let e = read_scan(&mesh_glb(&tiny, &indices, 4)).unwrap_err();
     assert!(matches!(e, ImportError::NotGarmentLike(_)), "{e}");
-    assert!(e.to_string().contains("a garment is 20-300 cm"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("no unit gives it a human size: across × tall × deep, it is 5.00e-5 × 6.00e-5 × 5.00e-5 in the file's units"),
+        "{e}"
+    );
     let flat: Vec<[f32; 3]> = positions.iter().map(|p| [p[0], p[1], 0.0]).collect();
     let e = read_scan(&mesh_glb(&flat, &indices, 4)).unwrap_err();
     assert!(
