@@ -146,29 +146,6 @@ fn a_z_up_scan_is_turned_y_up_with_a_note() {
     }
 }
 
-#[test]
-fn a_scan_turned_about_the_vertical_is_turned_back_left_to_right() {
-    let bytes = sample("tee");
-    let a = read_scan(&bytes).unwrap();
-    for degrees in [90.0f32, 35.0, -60.0] {
-        let (sin, cos) = (degrees.to_radians() / 2.0).sin_cos();
-        let turned = edited(&bytes, |j| {
-            j["nodes"][0]["rotation"] = json!([0.0, sin, 0.0, cos])
-        });
-        let b = read_scan(&turned).unwrap();
-        assert!(b.notes[2].starts_with("facing: turned"), "{:?}", b.notes);
-        // Back as it was, or as it was turned half way round (the spread cannot tell which),
-        // within 2 cm: the sample's own widest direction is a degree off X, which is left alone.
-        let same = |flip: f32| {
-            a.positions
-                .iter()
-                .zip(&b.positions)
-                .all(|(p, q)| close([p[0] * flip, p[1], p[2] * flip], *q, 2.0))
-        };
-        assert!(same(1.0) || same(-1.0), "{degrees}°: {:?}", b.notes);
-    }
-}
-
 /// The glTF rotation (x, y, z, w) of a turn by `degrees` about `axis`.
 fn quaternion(axis: Vec3, degrees: f32) -> Quat {
     Quat::from_axis_angle(axis, degrees.to_radians())

@@ -99,6 +99,65 @@ fn predict_works_from_any_directory_with_its_built_in_weights() {
 }
 
 #[test]
+fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
+    let out = tailor(&["predict", "public/samples/tee.glb", "-o", "/dev/null"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("frame: read as metres, Y up, front towards +Z\n"),
+        "{stderr}"
+    );
+    // The tee read as decimetres is 7 cm across: no garment the network knows, and it says so.
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--unit",
+        "dm",
+        "-o",
+        "/dev/null",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("frame: read as decimetres, Y up, front towards +Z\n"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("unit: decimetres, as chosen"), "{stderr}");
+    assert!(stderr.contains("in the units assumed?"), "{stderr}");
+    // Up given, front and back swapped, then a quarter turn about the vertical.
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--up",
+        "-y",
+        "--flip",
+        "--turn",
+        "y",
+        "-o",
+        "/dev/null",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("frame: read as metres, −Y up, front towards +X\n"),
+        "{stderr}"
+    );
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--unit",
+        "furlongs",
+        "-o",
+        "/dev/null",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("\"furlongs\" is not a unit: use m, dm, cm, mm, in"),
+        "{stderr}"
+    );
+}
+
+#[test]
 fn a_broken_scan_is_refused_with_its_reason() {
     let broken = scratch("broken.glb");
     std::fs::write(&broken, b"glTF\x02\x00\x00\x00\xff\xff\x00\x00").unwrap();

@@ -228,6 +228,96 @@ async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: Comp
     page.close().await;
 }
 
+/// The lengths of every drawn edge summed, in cm, read from their titles ("…, edge 1: 23.4 cm").
+async fn drawn_edge_length(page: &EditorPage) -> f64 {
+    let lengths = page
+        .script(
+            r##"return [...document.querySelectorAll("#pattern-svg path.edge title")]
+                   .map(t => parseFloat(/edge \d+: ([\d.]+) cm/.exec(t.textContent)[1]));"##,
+        )
+        .await;
+    lengths
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|l| l.as_f64())
+        .sum()
+}
+
+/// The frame line beside the scan.
+async fn frame_line(page: &EditorPage) -> String {
+    let line = page
+        .script(r##"const p = document.getElementById("scan-frame"); return p ? p.textContent : null;"##)
+        .await;
+    line.as_str().unwrap_or_default().to_string()
+}
+
+async fn a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again(
+    mode: ComputeMode,
+) {
+    let page = EditorPage::open(mode).await;
+    // ChromeDriver takes only canonical paths.
+    let tee = checkout_dir()
+        .join("tests/fixtures/wild/gpg_tee_maya_units.glb")
+        .canonicalize()
+        .unwrap();
+    page.watch_scan_status().await;
+    page.upload(&tee).await;
+    page.wait_for_work_done().await;
+    let assumed = frame_line(&page).await;
+    assert!(
+        assumed.starts_with("Read as centimetres, Y up, front towards "),
+        "{assumed}"
+    );
+    let panels = page.panels().await.len();
+    assert_eq!(panels, 6, "a tee has six panels");
+    let before = drawn_edge_length(&page).await;
+
+    // Inches instead: the same file 2.54 times the size, predicted again at once (the network
+    // sees a larger garment, so the pattern grows by about as much, not exactly).
+    page.watch_scan_status().await;
+    page.script(
+        r##"const s = document.getElementById("frame-unit"); s.value = "in";
+           s.dispatchEvent(new Event("change")); return true;"##,
+    )
+    .await;
+    page.wait_for_work_done().await;
+    let chosen = frame_line(&page).await;
+    assert!(chosen.starts_with("Read as inches, "), "{chosen}");
+    page.wait_for_text("#scan-notes", "unit: inches, as chosen")
+        .await;
+    let ratio = drawn_edge_length(&page).await / before;
+    assert!(
+        (1.8..3.5).contains(&ratio),
+        "edge lengths scaled by {ratio}"
+    );
+
+    // A quarter turn about the vertical turns the front a quarter; "As read" undoes every choice.
+    page.watch_scan_status().await;
+    page.click("#turn-y").await;
+    page.wait_for_work_done().await;
+    let turned = frame_line(&page).await;
+    assert!(turned.starts_with("Read as inches, Y up, "), "{turned}");
+    assert_ne!(turned, chosen);
+    page.watch_scan_status().await;
+    page.click("#frame-as-read").await;
+    page.wait_for_work_done().await;
+    assert_eq!(frame_line(&page).await, assumed);
+    assert_eq!(page.panels().await.len(), panels);
+    let again = drawn_edge_length(&page).await;
+    assert!(
+        (again - before).abs() < 1e-6 * before,
+        "{again} vs {before}"
+    );
+    page.close().await;
+}
+
+e2e::in_both_modes!(
+    a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again:
+    webgpu_a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again,
+    cpu_a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again
+);
+
 e2e::in_both_modes!(
     a_sample_gives_its_panels:
     webgpu_a_sample_gives_its_panels,

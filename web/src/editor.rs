@@ -7,10 +7,12 @@ use leptos::ev;
 use leptos::prelude::*;
 use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
+use scan_import::FrameChoice;
 
 use crate::browser::{after_paint, yield_to_browser};
 use crate::editor_state::EditorState;
 use crate::export_buttons::{ExportButtons, ExportSettings};
+use crate::frame_controls::FrameControls;
 use crate::history_buttons::HistoryButtons;
 use crate::message::{Message, MessageLine};
 use crate::network_client::{network_client, next_reply};
@@ -31,24 +33,36 @@ use crate::worker_protocol::{ComputeStatus, FromWorker, ToWorker, points_from_by
 /// request and its reply, and waiting for the worker's turn.
 const HANDOVER: &str = "worker hand-over";
 
-/// Opens `source` and has the network worker read, sample and predict it, timing each step on
-/// `watch`: the scan (or why it could not be opened) and its pattern (or why there is none).
+/// Opens `source` and has the network worker read it in the frame `choice` leaves to assume,
+/// sample and predict it, timing each step on `watch`: the scan (or why it could not be
+/// opened) and its pattern (or why there is none).
 async fn load(
     source: &ScanSource,
+    choice: &FrameChoice,
     progress: RwSignal<Progress>,
     watch: &Stopwatch,
 ) -> Result<(OpenedScan, Result<SlottedPattern, String>), String> {
     let bytes = scan_bytes(source, progress, watch).await?;
     let client = network_client()?;
     let id = client.next_id();
-    let mut replies = client.request(id, &ToWorker::Open { id }, Some(&bytes));
+    let request = ToWorker::Open {
+        id,
+        frame: choice.clone(),
+    };
+    let mut replies = client.request(id, &request, Some(&bytes));
     let mut opened = None;
     while let Some((reply, bytes)) = next_reply(&mut replies).await {
         match reply {
             FromWorker::Step { step, .. } => progress.set(Progress::Working(step)),
-            FromWorker::Sampled { notes, .. } => {
+            FromWorker::Sampled { notes, frame, .. } => {
                 let points = points_from_bytes(&bytes.unwrap_or_default());
-                opened = Some(OpenedScan::new(source, points, notes));
+                opened = Some(OpenedScan::new(
+                    source,
+                    choice.clone(),
+                    points,
+                    notes,
+                    frame,
+                ));
             }
             FromWorker::Predicted { pattern, laps, .. } => {
                 watch.absorb(&laps, HANDOVER);
@@ -111,14 +125,14 @@ pub fn Editor() -> impl IntoView {
     let units = RwSignal::new(Units::Cm);
     let seam = RwSignal::new(true);
 
-    let on_open = Callback::new(move |source: ScanSource| {
+    let open_in = Callback::new(move |(source, choice): (ScanSource, FrameChoice)| {
         let ticket = state
             .try_update_untracked(EditorState::begin_open)
             .unwrap_or_default();
         message.set(None);
         leptos::task::spawn_local(async move {
             let watch = Stopwatch::start("prediction");
-            let result = load(&source, progress, &watch).await;
+            let result = load(&source, &choice, progress, &watch).await;
             if !state.with_untracked(|s| s.is_latest_open(ticket)) {
                 return;
             }
@@ -151,6 +165,17 @@ pub fn Editor() -> impl IntoView {
                 }
             }
         });
+    });
+    // A new scan is read in the frame the reader assumes; a frame change reads the open one again.
+    let on_open =
+        Callback::new(move |source: ScanSource| open_in.run((source, FrameChoice::default())));
+    let on_frame = Callback::new(move |choice: FrameChoice| {
+        if let Some(source) = state.with_untracked(|s| s.scan().map(|s| s.source.clone())) {
+            open_in.run((source, choice));
+        }
+    });
+    let frame = Signal::derive(move || {
+        state.with(|s| s.scan().map(|s| (s.frame.clone(), s.choice.clone())))
     });
 
     let restore = move |fragment: String| {
@@ -279,6 +304,7 @@ pub fn Editor() -> impl IntoView {
             <ScanOpener on_open=on_open />
             <ScanStatus progress=progress />
             <MessageLine message=message />
+            <FrameControls frame=frame on_change=on_frame />
             <ul id="scan-notes" class="notes">{notes}</ul>
             <div class="workspace">
                 <div class="side">

@@ -172,6 +172,7 @@ mod tests {
     use crate::scan_source::ScanSource;
     use pattern::classes::{CLASS_SLOTS, class_slot};
     use pattern::templates::template;
+    use scan_import::FrameChoice;
     use wasm_bindgen_test::*;
 
     /// The tee template with its panels named by their class slot, as a shared design has them.
@@ -243,7 +244,13 @@ mod tests {
     fn an_opened_scan_is_predicted_again_until_a_link_replaces_it() {
         let mut state = EditorState::default();
         let design = shared_tee();
-        let scan = OpenedScan::new(&ScanSource::Sample("tee"), vec![[0.0; 3]; 4], Vec::new());
+        let scan = OpenedScan::new(
+            &ScanSource::Sample("tee"),
+            FrameChoice::default(),
+            vec![[0.0; 3]; 4],
+            Vec::new(),
+            String::new(),
+        );
         let predicted = SlottedPattern {
             panel_slots: slots_by_panel_name(&design.pattern),
             pattern: design.pattern.clone(),

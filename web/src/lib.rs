@@ -8,6 +8,7 @@ mod download;
 mod editor;
 mod editor_state;
 mod export_buttons;
+mod frame_controls;
 mod gpu_loss;
 mod history_buttons;
 mod message;

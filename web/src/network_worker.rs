@@ -9,6 +9,7 @@ use std::rc::Rc;
 
 use design::Instruction;
 use predict::{EncodedScan, PredictedPattern, SAMPLING_SEED, scan_cloud};
+use scan_import::FrameChoice;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::spawn_local;
 
@@ -82,8 +83,8 @@ async fn handle(message: ToWorker, bytes: Vec<u8>) {
             post(&FromWorker::Status(startup.status()), None);
             STATE.with(|s| s.borrow_mut().startup = Some(startup));
         }
-        ToWorker::Open { id } => {
-            if let Err(message) = open(id, &bytes).await {
+        ToWorker::Open { id, frame } => {
+            if let Err(message) = open(id, &bytes, &frame).await {
                 post(&FromWorker::Failed { id, message }, None);
             }
         }
@@ -122,10 +123,11 @@ async fn loaded_network(id: u64) -> Result<(Rc<Network>, u64), String> {
     Ok((network(&device.0).await?, device.1))
 }
 
-/// Reads and samples the scan file `bytes`, sends its points, and predicts its pattern.
-async fn open(id: u64, bytes: &[u8]) -> Result<(), String> {
+/// Reads the scan file `bytes` in the frame `choice` leaves to assume, samples it, sends its
+/// points, and predicts its pattern.
+async fn open(id: u64, bytes: &[u8], choice: &FrameChoice) -> Result<(), String> {
     let watch = Stopwatch::start("prediction");
-    let mesh = scan_import::read_scan(bytes).map_err(|e| e.to_string())?;
+    let mesh = scan_import::read_scan_as(bytes, choice).map_err(|e| e.to_string())?;
     watch.lap("parse mesh");
     post(
         &FromWorker::Step {
@@ -138,6 +140,7 @@ async fn open(id: u64, bytes: &[u8]) -> Result<(), String> {
     watch.lap("sample points");
     let sampled = FromWorker::Sampled {
         id,
+        frame: mesh.frame.describe(),
         notes: mesh.notes,
     };
     post(&sampled, Some(&points_to_bytes(&cloud)));

@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use leptos::prelude::*;
 use pattern::templates::GARMENT_TYPES;
+use scan_import::FrameChoice;
 use wasm_bindgen::JsCast;
 
 use crate::browser::{fetch_bytes, file_bytes};
@@ -103,17 +104,24 @@ pub fn ScanOpener(on_open: Callback<ScanSource>) -> impl IntoView {
     }
 }
 
-/// A scan that was read: its name, its sample garment if it is one, and its points (cm).
+/// A scan that was read: its name and source, its sample garment if it is one, its points
+/// (cm), and the frame it was read in.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OpenedScan {
     /// The file's or sample's name.
     pub name: String,
+    /// Where it came from, to read it again in another frame.
+    pub source: ScanSource,
     /// The garment type, for a bundled sample.
     pub sample: Option<&'static str>,
     /// The sampled points in the model's frame (cm).
     pub points: Arc<Vec<[f32; 3]>>,
     /// What the reader assumed (units, orientation, skipped parts).
     pub notes: Vec<String>,
+    /// The frame it was read in, in one line ("read as metres, Y up, front towards +Z").
+    pub frame: String,
+    /// What the user chose of that frame.
+    pub choice: FrameChoice,
 }
 
 /// The bytes of `source`'s file, reporting the step on `progress` and timing it on `watch`; the
@@ -134,16 +142,26 @@ pub async fn scan_bytes(
 }
 
 impl OpenedScan {
-    /// The scan of `source` whose sampled points are `points`, with the reader's `notes`.
-    pub fn new(source: &ScanSource, points: Vec<[f32; 3]>, notes: Vec<String>) -> Self {
+    /// The scan of `source` read under `choice` in `frame`, whose sampled points are `points`,
+    /// with the reader's `notes`.
+    pub fn new(
+        source: &ScanSource,
+        choice: FrameChoice,
+        points: Vec<[f32; 3]>,
+        notes: Vec<String>,
+        frame: String,
+    ) -> Self {
         Self {
             name: source.name(),
+            source: source.clone(),
             sample: match source {
                 ScanSource::Sample(garment) => Some(garment),
                 ScanSource::File(_) => None,
             },
             points: Arc::new(points),
             notes,
+            frame,
+            choice,
         }
     }
 }

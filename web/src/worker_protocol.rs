@@ -7,6 +7,7 @@
 use design::{Instruction, SlottedPattern};
 use js_sys::{Array, Object, Reflect, Uint8Array};
 use pattern::Pattern;
+use scan_import::FrameChoice;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::{JsCast, JsValue};
@@ -26,6 +27,8 @@ pub enum ToWorker {
     Open {
         /// The page's ticket for this open.
         id: u64,
+        /// The user's choice of unit, up axis and turns, in place of the reader's.
+        frame: FrameChoice,
     },
     /// Decode the open scan again under `instruction`.
     Repredict {
@@ -58,6 +61,8 @@ pub enum FromWorker {
         id: u64,
         /// What the reader assumed (units, orientation, skipped parts).
         notes: Vec<String>,
+        /// The frame it was read in, in one line ("read as metres, Y up, front towards +Z").
+        frame: String,
     },
     /// The pattern of request `id`.
     Predicted {
@@ -203,11 +208,18 @@ mod tests {
     #[wasm_bindgen_test]
     fn an_envelope_carries_its_message_and_bytes() {
         let points = [[1.0, -2.5, 3.25], [0.0, 1e-3, -7.0]];
-        let (object, transfer) =
-            envelope(&ToWorker::Open { id: 3 }, Some(&points_to_bytes(&points)));
+        let open = ToWorker::Open {
+            id: 3,
+            frame: FrameChoice {
+                unit: Some(scan_import::Unit::Inches),
+                turns: vec![scan_import::Axis::Z],
+                ..FrameChoice::default()
+            },
+        };
+        let (object, transfer) = envelope(&open, Some(&points_to_bytes(&points)));
         assert_eq!(transfer.length(), 1);
         let (message, bytes) = open_envelope::<ToWorker>(&object).unwrap();
-        assert_eq!(message, ToWorker::Open { id: 3 });
+        assert_eq!(message, open);
         assert_eq!(points_from_bytes(&bytes.unwrap()), points);
         let (_, none) = open_envelope::<ToWorker>(&envelope(&ToWorker::LoseGpu, None).0).unwrap();
         assert!(none.is_none());

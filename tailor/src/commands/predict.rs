@@ -1,5 +1,8 @@
 //! `tailor predict SCAN.glb [--prompt TEXT] -o PATTERN.json [--svg OUT.svg]`: a scan's pattern.
 //!
+//! `--unit`, `--up`, `--flip` and `--turn` replace what the reader assumes about the file's frame,
+//! as the page's frame controls do; the frame assumed is printed first.
+//!
 //! The same inference API as the web app: the scan is read and sampled, encoded once, decoded
 //! with every slot prompted (the network decides the panels), and, given a prompt, decoded
 //! again from the cached encoding under the instruction the prompt makes of that first result.
@@ -13,7 +16,7 @@ use design::{Instruction, interpret};
 use futures_executor::block_on;
 use pattern::export::svg::{SvgOptions, to_svg};
 use predict::{OutlineSource, SAMPLING_SEED, instruction_prompt, no_pause, scan_cloud};
-use scan_import::read_scan;
+use scan_import::{Axis, Direction, FrameChoice, Unit, read_scan_as};
 
 use crate::predictor_weights::load_predictor;
 
@@ -41,20 +44,40 @@ pub struct Args {
     /// The seed of the point sampling (the web page's by default).
     #[arg(long, default_value_t = SAMPLING_SEED)]
     seed: u64,
+    /// The file's unit: m, dm, cm, mm, in, or the length of one of its units in cm (by
+    /// default the one that gives the garment a human size).
+    #[arg(long, value_parser = Unit::parse)]
+    unit: Option<Unit>,
+    /// The file's axis that is up: x, y, z, -x, -y or -z (by default guessed from its shape).
+    #[arg(long, value_parser = Direction::parse, allow_hyphen_values = true)]
+    up: Option<Direction>,
+    /// Swap front and back (a half turn about the vertical) after the reader's facing.
+    #[arg(long)]
+    flip: bool,
+    /// A quarter turn about the model's x, y or z axis, applied last (repeatable, in order).
+    #[arg(long = "turn", value_parser = Axis::parse)]
+    turns: Vec<Axis>,
 }
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
     let bytes = fs::read(&args.scan).with_context(|| format!("reading {}", args.scan.display()))?;
-    let mesh = read_scan(&bytes).with_context(|| format!("{}", args.scan.display()))?;
-    for note in &mesh.notes {
-        eprintln!("note: {note}");
-    }
+    let choice = FrameChoice {
+        unit: args.unit,
+        up: args.up,
+        flip: args.flip,
+        turns: args.turns.clone(),
+    };
+    let mesh = read_scan_as(&bytes, &choice).with_context(|| format!("{}", args.scan.display()))?;
     let source = if args.mask_outlines {
         OutlineSource::Mask
     } else {
         OutlineSource::Learned
     };
+    eprintln!("frame: {}", mesh.frame.describe());
+    for note in &mesh.notes {
+        eprintln!("note: {note}");
+    }
     let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
     let (scan, mut predicted) =
         block_on(predictor.predict_cloud(&scan_cloud(&mesh, args.seed), no_pause))?;
