@@ -418,13 +418,8 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_z_up_file_is_turned_y_up_and_read_in_metres() {
-        let mut mesh = tee_like(|[x, y, z]| [x, -z, y]);
-        let mut notes = vec![];
-        let frame = to_model_frame(&mut mesh, &FrameChoice::default(), &mut notes).unwrap();
-        assert_eq!(frame.describe(), "read as metres, Z up, front towards −Y");
-        assert!(notes[1].starts_with("up axis: +Z assumed"), "{notes:?}");
+    /// Asserts that `mesh` is [`tee_like`] as the model's frame has it, in cm.
+    fn assert_is_the_shape_in_cm(mesh: &ScanMesh) {
         let expected = tee_like(|p| p.map(|c| c * 100.0));
         for (p, q) in mesh.positions.iter().zip(&expected.positions) {
             assert!(
@@ -432,6 +427,16 @@ mod tests {
                 "{p:?} {q:?}"
             );
         }
+    }
+
+    #[test]
+    fn a_z_up_file_is_turned_y_up_and_read_in_metres() {
+        let mut mesh = tee_like(|[x, y, z]| [x, -z, y]);
+        let mut notes = vec![];
+        let frame = to_model_frame(&mut mesh, &FrameChoice::default(), &mut notes).unwrap();
+        assert_eq!(frame.describe(), "read as metres, Z up, front towards −Y");
+        assert!(notes[1].starts_with("up axis: +Z assumed"), "{notes:?}");
+        assert_is_the_shape_in_cm(&mesh);
     }
 
     #[test]
@@ -472,13 +477,7 @@ mod tests {
         assert_eq!(notes[1], "up axis: +X, as chosen; rotated to +Y up");
         assert_eq!(notes[3], "front and back: swapped, as chosen");
         assert_eq!(notes[4], "turned a quarter about Y, then Y, as chosen");
-        let expected = tee_like(|p| p.map(|c| c * 100.0));
-        for (p, q) in mesh.positions.iter().zip(&expected.positions) {
-            assert!(
-                Vec3::from(*p).distance(Vec3::from(*q)) < 1e-3,
-                "{p:?} {q:?}"
-            );
-        }
+        assert_is_the_shape_in_cm(&mesh);
     }
 
     #[test]
