@@ -93,6 +93,21 @@ pub fn slot_display_name(slot: usize) -> Option<&'static str> {
     CLASS_SLOTS.get(slot).map(|(_, name)| *name)
 }
 
+/// The slots whose panels are left/right mirror images of each other, as (left key, right key):
+/// every slot whose display name says "Left" with the one that says "Right" instead.
+pub fn mirror_slot_pairs() -> Vec<(&'static str, &'static str)> {
+    CLASS_SLOTS
+        .iter()
+        .filter_map(|&(left_key, left_name)| {
+            let right_name = left_name
+                .strip_prefix("Left ")
+                .map(|rest| format!("Right {rest}"))?;
+            let &(right_key, _) = CLASS_SLOTS.iter().find(|(_, name)| *name == right_name)?;
+            Some((left_key, right_key))
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -135,5 +150,16 @@ mod tests {
         let slot = class_slot("wb_pants_straight", "Lback").unwrap();
         assert_eq!(CLASS_SLOTS[slot].0, "pant_front_right");
         assert_eq!(slot_display_name(slot), Some("Left back leg"));
+    }
+
+    #[test]
+    fn left_slots_pair_with_their_right_counterparts_and_a_lone_left_front_has_none() {
+        let pairs = mirror_slot_pairs();
+        assert_eq!(pairs.len(), 8, "{pairs:?}");
+        assert!(pairs.contains(&("sleeve_lf", "sleeve_rf")));
+        assert!(pairs.contains(&("hood_left", "hood_right")));
+        assert!(pairs.contains(&("pant_front_left", "pant_back_left")));
+        assert!(pairs.contains(&("pant_front_right", "pant_back_right")));
+        assert!(pairs.iter().all(|(l, _)| *l != "top_front_left"));
     }
 }

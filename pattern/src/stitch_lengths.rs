@@ -1,8 +1,14 @@
 //! How much the two edges of each stitch differ in length. A stitch sews two edges of equal
-//! length; a difference is fabric that gathers on one side or runs short on the other.
+//! length; a difference is fabric that gathers on one side or runs short on the other. A stitch
+//! whose longer edge is more than half as long again as the shorter one is a gathered seam by
+//! design (the templates gather skirts and trousers into their waistbands so, 61% longer and
+//! more, while every seam meant to be flat matches to 3%); the others are meant to match.
 
 use crate::pattern::Pattern;
 use crate::stitch::StitchSide;
+
+/// A stitch is gathered by design when its edges differ by more than this share of the shorter.
+pub const GATHER_SHARE: f64 = 0.5;
 
 /// A stitch whose two edges differ in length by more than a limit.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,6 +25,12 @@ impl StitchMismatch {
     /// How much longer one edge is than the other, in cm.
     pub fn difference_cm(&self) -> f64 {
         (self.lengths_cm[0] - self.lengths_cm[1]).abs()
+    }
+
+    /// Whether the seam gathers one edge into the other by design (see [`GATHER_SHARE`]).
+    pub fn is_gathered(&self) -> bool {
+        let shorter = self.lengths_cm[0].min(self.lengths_cm[1]);
+        self.difference_cm() > GATHER_SHARE * shorter
     }
 }
 
@@ -90,6 +102,23 @@ mod tests {
         assert_eq!(found[0].lengths_cm, [10.0, 12.0]);
         assert!((found[0].difference_cm() - 2.0).abs() < 1e-12);
         assert!(stitch_mismatches(&p, 2.5).is_empty());
+        assert!(
+            !found[0].is_gathered(),
+            "12 cm is not half as long again as 10 cm"
+        );
+    }
+
+    #[test]
+    fn a_skirt_gathered_into_its_waistband_is_gathered_by_design() {
+        let mut p = Pattern::default();
+        p.panels.insert("skirt".into(), rectangle(53.4));
+        p.panels.insert("waistband".into(), rectangle(30.0));
+        p.stitches.push(Stitch::new(
+            StitchSide::new("skirt", 0),
+            StitchSide::new("waistband", 0),
+        ));
+        let found = stitch_mismatches(&p, 0.0);
+        assert!(found[0].is_gathered(), "{found:?}");
     }
 
     #[test]

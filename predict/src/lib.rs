@@ -15,6 +15,7 @@ pub use instruction_prompt::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};
 pub use pattern_predictor::{
     PatternPredictor, PredictError, PredictedPattern, RecognizedScan, prediction_to_pattern,
+    prediction_to_untrued_pattern,
 };
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
 pub use stage::{Stage, no_pause};

@@ -10,8 +10,8 @@ use model::inference::{
 };
 use model::network::PersonalTailorConfig;
 use model::point_views::strided_view;
-use pattern::classes::CLASS_SLOTS;
-use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide};
+use pattern::classes::{CLASS_SLOTS, mirror_slot_pairs};
+use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide, TruingReport, true_seams};
 use serde_json::json;
 
 use crate::garment_vote::garment_vote;
@@ -51,6 +51,8 @@ pub struct PredictedPattern {
     pub confidences: Vec<f32>,
     /// The network's raw output.
     pub output: NetworkOutput,
+    /// How the seams were trued: the stitched length differences before and after.
+    pub truing: TruingReport,
 }
 
 /// A scan encoded for editing, with the network's vote on which panels it has.
@@ -215,8 +217,21 @@ impl PatternPredictor {
 
 /// The pattern of `prediction`: a panel for every slot the prompt keeps (see [`Prompt::keeps`])
 /// whose outline (from `source`, falling back to the other source) exists, placed by its rotation and translation, with the predicted stitches between edges
-/// that both exist.
+/// that both exist; then its seams trued ([`true_seams`]): stitched edges equally long and the
+/// left/right slots mirror images.
 pub fn prediction_to_pattern(
+    prediction: NetworkOutput,
+    prompt: &Prompt,
+    source: OutlineSource,
+) -> PredictedPattern {
+    let mut predicted = prediction_to_untrued_pattern(prediction, prompt, source);
+    predicted.truing = true_seams(&mut predicted.pattern, &mirror_slot_pairs());
+    predicted
+}
+
+/// The pattern of `prediction` as [`prediction_to_pattern`] makes it, before its seams are
+/// trued (for the evaluation's before-and-after rows); its `truing` report is empty.
+pub fn prediction_to_untrued_pattern(
     prediction: NetworkOutput,
     prompt: &Prompt,
     source: OutlineSource,
@@ -313,6 +328,7 @@ pub fn prediction_to_pattern(
         outline_sources,
         confidences: prediction.confidences.clone(),
         output: prediction,
+        truing: TruingReport::default(),
     }
 }
 

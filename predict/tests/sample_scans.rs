@@ -7,6 +7,7 @@ use design::{Instruction, interpret};
 use futures_executor::block_on;
 use model::Device;
 use pattern::Pattern;
+use pattern::seam_truing::TRUE_WITHIN_CM;
 use pattern::validation::{Severity, validate};
 use predict::{PatternPredictor, PredictedPattern, instruction_prompt};
 use predict::{SAMPLING_SEED, no_pause, scan_cloud};
@@ -192,5 +193,63 @@ fn the_unseen_dress_and_jumpsuit_samples_get_their_panels_without_instruction() 
             mean < 6.0,
             "{sample}: mean Panel L2 {mean:.2} cm: {errors:?}"
         );
+    }
+}
+
+#[test]
+fn every_sample_is_predicted_with_its_seams_trued_to_a_millimetre_and_its_sides_mirrored() {
+    let predictor = predictor();
+    let mut samples: Vec<String> = std::fs::read_dir(public().join("samples"))
+        .unwrap()
+        .filter_map(|e| {
+            let name = e.unwrap().file_name().into_string().unwrap();
+            name.strip_suffix(".glb").map(str::to_string)
+        })
+        .collect();
+    samples.sort();
+    assert!(samples.len() >= 19, "{samples:?}");
+    for sample in &samples {
+        let predicted = predict_sample(&predictor, sample, SAMPLING_SEED);
+        let report = &predicted.truing;
+        assert!(
+            report.not_applied.is_none(),
+            "{sample}: {}",
+            report.describe()
+        );
+        assert_valid(&predicted, sample);
+        let left: Vec<_> = pattern::stitch_mismatches(&predicted.pattern, TRUE_WITHIN_CM)
+            .into_iter()
+            .filter(|m| !m.is_gathered())
+            .collect();
+        assert!(left.is_empty(), "{sample}: {left:?}; {}", report.describe());
+        for (l, r) in &report.mirrored {
+            let lengths = |name: &str| {
+                let panel = &predicted.pattern.panels[name];
+                let mut all: Vec<f64> = (0..panel.edges.len())
+                    .map(|k| panel.edge_length(k))
+                    .collect();
+                all.sort_by(f64::total_cmp);
+                (all, panel.area())
+            };
+            let ((a, area_a), (b, area_b)) = (lengths(l), lengths(r));
+            assert!((area_a - area_b).abs() < 1e-6 * area_a, "{sample} {l}/{r}");
+            assert!(
+                a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-6),
+                "{sample} {l}/{r}"
+            );
+        }
+        if sample == "tee" || sample == "dress" {
+            // The network alone leaves these centimetres apart (2.4 and 5.9 cm when measured).
+            assert!(
+                report.worst_before_cm > 1.0,
+                "{sample}: {}",
+                report.describe()
+            );
+            assert!(
+                report.mirrored.len() >= 2,
+                "{sample}: {}",
+                report.describe()
+            );
+        }
     }
 }

@@ -1,12 +1,13 @@
 //! The evaluation protocol (FACTS §5): a predicted pattern against its ground truth, slot by
 //! slot, accumulated into Panel L2, #Panels, #Edges, Rot L2, Transl L2 and stitch precision and
-//! recall; and the personalization Panel IoU of a prediction against a target garment's panels.
+//! recall, and how far the stitched edges' lengths differ; and the personalization Panel IoU of a prediction against a target garment's panels.
 
 use std::collections::HashSet;
 
 use pattern::mask::{CM_PER_PIXEL, MASK_SIZE, MaskFrame, rasterize_in};
 use pattern::metrics::panel_l2;
-use pattern::{Panel, Quaternion};
+use pattern::seam_truing::TRUE_WITHIN_CM;
+use pattern::{Panel, Quaternion, stitch_mismatches};
 use predict::{OutlineSource, PredictedPattern};
 use serde::Serialize;
 
@@ -34,6 +35,9 @@ pub struct Tally {
     stitches_right: usize,
     panels: usize,
     panels_from_source: usize,
+    seam_worst: f64,
+    seam_worst_max: f64,
+    seams_within: usize,
 }
 
 /// The table's figures for one test set.
@@ -58,6 +62,13 @@ pub struct Summary {
     /// Share of predicted panels whose outline came from the requested source (%); the others
     /// fell back to the other source.
     pub from_requested_source_pct: f64,
+    /// Mean over the patterns of the largest length difference of a stitch's two edges (cm),
+    /// gathered seams left out.
+    pub seam_mismatch_cm: f64,
+    /// The largest length difference of a stitch's two edges in any pattern (cm).
+    pub seam_mismatch_max_cm: f64,
+    /// Share of patterns whose every stitch matches to 1 mm (%).
+    pub seams_within_1mm_pct: f64,
 }
 
 /// The 3D position of a panel's 2D bounding-box centre.
@@ -115,6 +126,16 @@ impl Tally {
         self.stitches_true += truth_set.len();
         self.stitches_predicted += predicted_set.len();
         self.stitches_right += predicted_set.intersection(&truth_set).count();
+        let worst_seam = stitch_mismatches(&predicted.pattern, 0.0)
+            .iter()
+            .filter(|m| !m.is_gathered())
+            .map(|m| m.difference_cm())
+            .fold(0.0, f64::max);
+        self.seam_worst += worst_seam;
+        self.seam_worst_max = self.seam_worst_max.max(worst_seam);
+        if worst_seam <= TRUE_WITHIN_CM {
+            self.seams_within += 1;
+        }
     }
 
     /// The figures.
@@ -131,6 +152,9 @@ impl Tally {
             stitch_precision_pct: share(self.stitches_right, self.stitches_predicted),
             stitch_recall_pct: share(self.stitches_right, self.stitches_true),
             from_requested_source_pct: share(self.panels_from_source, self.panels),
+            seam_mismatch_cm: self.seam_worst / self.patterns.max(1) as f64,
+            seam_mismatch_max_cm: self.seam_worst_max,
+            seams_within_1mm_pct: share(self.seams_within, self.patterns),
         }
     }
 }

@@ -38,6 +38,13 @@ fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
     );
     let pattern = std::fs::read_to_string(&json).unwrap();
     assert!(pattern.contains("\"sleeve_lf\""), "{pattern}");
+    assert!(stderr.contains("seams trued: "), "{stderr}");
+    let written = pattern::Pattern::from_json(&pattern).unwrap();
+    let apart = pattern::stitch_mismatches(&written, pattern::seam_truing::TRUE_WITHIN_CM);
+    assert!(
+        apart.is_empty(),
+        "the file's stitched edges match: {apart:?}"
+    );
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
 
     let edited = scratch("tee-sleeveless.json");

@@ -3,6 +3,7 @@
 use crate::page::{wait_for_compute_status, wait_for_value};
 use crate::{Browser, ComputeMode, StaticServer, dist_dir};
 use fantoccini::{Client, Locator};
+use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Duration;
 
@@ -186,6 +187,34 @@ impl EditorPage {
                      (m[t.dataset.stitch] ||= []).push(t.getAttribute("fill"));
                    }
                    return Object.values(m);"##,
+            )
+            .await;
+        serde_json::from_value(value).unwrap()
+    }
+
+    /// Every drawn stitch's edge lengths in cm (as the page writes them, to 0.01 cm) by stitch
+    /// number, and the stitch numbers the page lists as gathered.
+    pub async fn seam_lengths(&self) -> (BTreeMap<String, Vec<f64>>, Vec<String>) {
+        let value = self
+            .script(
+                r##"const lengths = {};
+                   for (const e of document.querySelectorAll("#pattern-svg path.edge.stitched")) {
+                     (lengths[e.dataset.stitch] ||= []).push(parseFloat(e.dataset.lengthCm));
+                   }
+                   const gathered = [...document.querySelectorAll("#stitch-warnings li[data-gathered='true']")]
+                     .map(li => li.dataset.stitch);
+                   return [lengths, gathered];"##,
+            )
+            .await;
+        serde_json::from_value(value).unwrap()
+    }
+
+    /// The texts of the stitch warnings that are not gathered seams.
+    pub async fn seam_warnings(&self) -> Vec<String> {
+        let value = self
+            .script(
+                r##"return [...document.querySelectorAll("#stitch-warnings li[data-gathered='false']")]
+                     .map(li => li.textContent);"##,
             )
             .await;
         serde_json::from_value(value).unwrap()

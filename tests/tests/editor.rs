@@ -24,6 +24,26 @@ async fn assert_stitches_pair_up(page: &EditorPage) {
     }
 }
 
+/// Every stitch drawn that is not a gathered seam has two edges whose lengths, as the page
+/// measures them, differ by at most the 1 mm truing promises (and the page's 0.01 cm rounding);
+/// the page lists no mismatch; `at_least` stitches are drawn.
+async fn assert_seams_trued(page: &EditorPage, at_least: usize, what: &str) {
+    let (lengths, gathered) = page.seam_lengths().await;
+    assert!(lengths.len() >= at_least, "{what}: {lengths:?}");
+    for (stitch, sides) in &lengths {
+        assert_eq!(sides.len(), 2, "{what}: stitch {stitch}: {sides:?}");
+        if !gathered.contains(stitch) {
+            let difference = (sides[0] - sides[1]).abs();
+            assert!(
+                difference <= 0.1 + 0.01,
+                "{what}: stitch {stitch}: {sides:?}"
+            );
+        }
+    }
+    let warnings = page.seam_warnings().await;
+    assert!(warnings.is_empty(), "{what}: {warnings:?}");
+}
+
 async fn a_sample_gives_its_panels(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
     page.open_sample("tee", TEE_SLOTS.len()).await;
@@ -31,6 +51,8 @@ async fn a_sample_gives_its_panels(mode: ComputeMode) {
     let names: Vec<String> = page.panels().await.into_iter().map(|p| p.0).collect();
     assert!(names.contains(&"top_front".to_string()), "{names:?}");
     assert_stitches_pair_up(&page).await;
+    // The network alone leaves the tee's stitched edges up to 2.4 cm apart.
+    assert_seams_trued(&page, 12, "the tee sample").await;
     let points = page
         .script(r##"return document.getElementById("scan-canvas").dataset.points;"##)
         .await;
@@ -124,6 +146,7 @@ async fn a_prompt_changes_the_garment_and_undo_restores(mode: ComputeMode) {
     let dress = garment_slots("dress");
     assert_ne!(dress, TEE_SLOTS);
     page.wait_for_slots(&dress).await;
+    assert_seams_trued(&page, 12, "the tee made a dress").await;
     page.click_and_repredict("#undo").await;
     page.wait_for_slots(&TEE_SLOTS).await;
     page.close().await;
@@ -385,6 +408,7 @@ async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
     assert_eq!(page.slots().await, TEE_SLOTS, "a sketched slot stays on");
     let sketched = page.outline("top_back").await.unwrap();
     assert_ne!(sketched, before, "the sketch reshapes the back bodice");
+    assert_seams_trued(&page, 12, "the tee with a sketched back").await;
     page.click_and_repredict("#undo").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
     // Undo asks for the tee's slots by text, not every slot as the first prediction did, so the

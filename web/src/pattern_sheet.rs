@@ -8,8 +8,9 @@ use pattern::export::Units;
 use pattern::export::drawing::{Role, Shape, draw, stitch_colour};
 use pattern::{Pattern, StitchMismatch, stitch_mismatches};
 
-/// Stitched edges whose lengths differ by more than this many cm get a warning.
-pub const MISMATCH_LIMIT_CM: f64 = 1.0;
+/// Stitched edges whose lengths differ by more than this many cm are listed: what truing
+/// promises (1 mm), so the list shows what truing left.
+pub const MISMATCH_LIMIT_CM: f64 = pattern::seam_truing::TRUE_WITHIN_CM;
 
 /// One edge of a drawn panel.
 #[derive(Clone, Debug, PartialEq)]

@@ -312,7 +312,8 @@ fn PanelInfo(
     }
 }
 
-/// Warnings for stitches whose two edges differ in length.
+/// Warnings for stitches whose two edges differ in length after truing, and the gathered
+/// seams, which differ by design.
 #[component]
 fn StitchWarnings(sheet: Memo<Option<Sheet>>, units: RwSignal<Units>) -> impl IntoView {
     move || {
@@ -330,13 +331,29 @@ fn StitchWarnings(sheet: Memo<Option<Sheet>>, units: RwSignal<Units>) -> impl In
                     .clone()
                     .map(|s| format!("{} edge {}", s.panel, s.edge + 1));
                 let number = m.stitch + 1;
-                let text = format!(
-                    "Stitch {number}: {a} ({}) and {b} ({}) differ by {}.",
-                    u.format(m.lengths_cm[0]),
-                    u.format(m.lengths_cm[1]),
-                    u.format(m.difference_cm()),
-                );
-                view! { <li data-stitch=number>{text}</li> }
+                let gathered = m.is_gathered();
+                let text = if gathered {
+                    let (long, short) = if m.lengths_cm[0] >= m.lengths_cm[1] {
+                        ((a, m.lengths_cm[0]), (b, m.lengths_cm[1]))
+                    } else {
+                        ((b, m.lengths_cm[1]), (a, m.lengths_cm[0]))
+                    };
+                    format!(
+                        "Stitch {number}: {} ({}) is gathered into {} ({}).",
+                        long.0,
+                        u.format(long.1),
+                        short.0,
+                        u.format(short.1),
+                    )
+                } else {
+                    format!(
+                        "Stitch {number}: {a} ({}) and {b} ({}) differ by {}.",
+                        u.format(m.lengths_cm[0]),
+                        u.format(m.lengths_cm[1]),
+                        u.format(m.difference_cm()),
+                    )
+                };
+                view! { <li data-stitch=number data-gathered=gathered.to_string()>{text}</li> }
             })
             .collect_view();
         Some(view! { <ul id="stitch-warnings" class="warnings">{items}</ul> })

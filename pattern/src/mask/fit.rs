@@ -3,6 +3,8 @@
 
 use kurbo::{CubicBez, Line, ParamCurveNearest, PathSeg, Point, QuadBez, Vec2};
 
+use crate::linear_solve::solve;
+
 /// Rounds of alternating least squares (fixed parameters) before the Gauss-Newton rounds.
 const WARM_UP_ROUNDS: usize = 2;
 
@@ -161,37 +163,6 @@ fn derivative(control: &[Point], t: f64) -> Vec2 {
     (0..degree).fold(Vec2::ZERO, |a, i| {
         a + (control[i + 1] - control[i]) * (degree as f64 * b[i])
     })
-}
-
-/// Solves a small linear system given as rows `[a_0 … a_{n-1} | b]` (partial pivoting); `None`
-/// when it is singular.
-fn solve(mut rows: Vec<Vec<f64>>) -> Option<Vec<f64>> {
-    let n = rows.len();
-    let scale = rows
-        .iter()
-        .flat_map(|r| r[..n].iter())
-        .fold(0.0f64, |m, v| m.max(v.abs()));
-    for col in 0..n {
-        let pivot = (col..n).max_by(|&a, &b| rows[a][col].abs().total_cmp(&rows[b][col].abs()))?;
-        if rows[pivot][col].abs() <= 1e-12 * scale.max(1e-300) {
-            return None;
-        }
-        rows.swap(col, pivot);
-        let (done, rest) = rows.split_at_mut(col + 1);
-        let pivot_row = &done[col];
-        for row in rest {
-            let f = row[col] / pivot_row[col];
-            for (v, p) in row.iter_mut().zip(pivot_row).skip(col) {
-                *v -= f * p;
-            }
-        }
-    }
-    let mut x = vec![0.0; n];
-    for r in (0..n).rev() {
-        let sum: f64 = (r + 1..n).map(|k| rows[r][k] * x[k]).sum();
-        x[r] = (rows[r][n] - sum) / rows[r][r];
-    }
-    Some(x)
 }
 
 /// The square root of the mean of `distance_sq` over `points` (0 for none).

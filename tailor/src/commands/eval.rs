@@ -1,10 +1,13 @@
 //! `tailor eval --data DIR --weights WEIGHTS [--json OUT]`: the evaluation table.
 //!
 //! For the seen and unseen test splits: Panel L2, #Panels, #Edges, Rot L2, Transl L2 and stitch
-//! precision and recall, with each garment's own panels prompted by text and by sketches of
+//! precision and recall, and the stitched edges' length mismatch (Seam: the worst stitch per
+//! pattern, mean; SeamMax; ≤1mm: patterns whose every stitch matches to 1 mm), with each
+//! garment's own panels prompted by text and by sketches of
 //! their outlines, outlines from the masks and from the learned head; with every slot prompted
 //! ("no instruction", the network alone deciding the panels); text prompts with learned outlines
-//! per garment type too; and the personalization Panel IoU of the paper's 6 transfer cases before
+//! per garment type too; the no-instruction rows before their seams are trued too
+//! (`…/untrued`); and the personalization Panel IoU of the paper's 6 transfer cases before
 //! and after the prompt.
 
 use std::collections::BTreeMap;
@@ -20,7 +23,7 @@ use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_poly
 use pattern::Pattern;
 use predict::{
     OutlineSource, PatternPredictor, PredictedPattern, RecognizedScan, no_pause,
-    prediction_to_pattern,
+    prediction_to_pattern, prediction_to_untrued_pattern,
 };
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
@@ -112,6 +115,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 ] {
                     let pattern = prediction_to_pattern(prediction.clone(), prompt, source);
                     let key = format!("{name}/{source_name}");
+                    if *name == "no_instruction" {
+                        let untrued =
+                            prediction_to_untrued_pattern(prediction.clone(), prompt, source);
+                        tallies.entry(format!("{key}/untrued")).or_default().add(
+                            &untrued,
+                            source,
+                            &item.truth,
+                            &item.stitches,
+                        );
+                    }
                     if key == BY_TYPE_KEY {
                         let mut tally =
                             |name: String, truth: &[TruthPanel], stitches: &[(usize, usize)]| {
@@ -306,7 +319,7 @@ fn personalize(
 fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
     println!("\n{split}");
     println!(
-        "{:38} {:>6} {:>9} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7}",
+        "{:38} {:>6} {:>9} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6}",
         "prompt/outline",
         "n",
         "PanelL2",
@@ -316,12 +329,15 @@ fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
         "TranslL2",
         "St.P",
         "St.R",
-        "source"
+        "source",
+        "Seam",
+        "SeamMax",
+        "≤1mm"
     );
     for (key, s) in summaries {
         let f = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
         println!(
-            "{key:38} {:>6} {:>9.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}%",
+            "{key:38} {:>6} {:>9.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}% {:>7.2} {:>7.2} {:>5.0}%",
             s["patterns"],
             f("panel_l2_cm"),
             f("panels_pct"),
@@ -330,7 +346,10 @@ fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
             f("translation_l2_cm"),
             f("stitch_precision_pct"),
             f("stitch_recall_pct"),
-            f("from_requested_source_pct")
+            f("from_requested_source_pct"),
+            f("seam_mismatch_cm"),
+            f("seam_mismatch_max_cm"),
+            f("seams_within_1mm_pct")
         );
     }
 }

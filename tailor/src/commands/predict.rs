@@ -97,6 +97,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let instruction = understood.apply(&Instruction::from_active(&active));
         predicted = block_on(predictor.predict(&scan, &instruction_prompt(&instruction)))?;
     }
+    eprintln!("{}", predicted.truing.describe());
     let pattern = &predicted.pattern;
     fs::write(&args.out, pattern.to_json())
         .with_context(|| format!("writing {}", args.out.display()))?;
