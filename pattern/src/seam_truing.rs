@@ -821,4 +821,32 @@ mod tests {
             report.describe()
         );
     }
+
+    #[test]
+    fn a_stitch_whose_truing_would_cross_an_outline_is_left_and_the_others_trued() {
+        let mut p = two_rectangles(20.0, 22.0);
+        p.panels.insert("tall".into(), rectangle(10.0, 15.0));
+        // A notch whose inner corner sits 3 mm above the bottom edge: lengthening the notch's
+        // side (10.9 cm, sewn to 15 cm) pulls the corner through the bottom.
+        let notched = Panel::polygon(vec![
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Point::new(10.0, 10.0),
+            Point::new(5.0, 0.3),
+            Point::new(0.0, 10.0),
+        ]);
+        assert!(!notched.self_intersects());
+        p.panels.insert("notched".into(), notched.clone());
+        p.stitches.push(Stitch::new(
+            StitchSide::new("tall", 1),
+            StitchSide::new("notched", 2),
+        ));
+        let report = true_seams(&mut p, &[]);
+        assert_eq!(report.left_as_they_were, vec![1], "{report:?}");
+        assert!(report.gathered.is_empty(), "{report:?}");
+        assert_eq!(p.panels["notched"], notched);
+        let (a, b) = (p.panels["a"].edge_length(1), p.panels["b"].edge_length(3));
+        assert!((a - b).abs() <= SOLVE_TOLERANCE_CM, "{a} {b}");
+        assert!(report.describe().contains("stitches 2 left as they were"));
+    }
 }
