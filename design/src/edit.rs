@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::instruction::{Instruction, SlotState};
 use crate::operation::SlotOperation;
+use crate::reshape::Reshape;
 
 /// An edit of the instruction, as kept in the history and in share links.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -23,6 +24,9 @@ pub enum Edit {
         text: String,
         /// The operations it was interpreted as.
         operations: Vec<SlotOperation>,
+        /// The lengths and widths it asked for (none in links made before they existed).
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        reshapes: Vec<Reshape>,
     },
     /// A sketch of one slot's silhouette, which switches the slot on with that sketch.
     Sketch {
@@ -43,9 +47,17 @@ impl Edit {
     pub fn apply(&self, instruction: &Instruction) -> Instruction {
         match self {
             Edit::Toggle { slot, on } => instruction.switched(*slot, *on),
-            Edit::Prompt { operations, .. } => operations
-                .iter()
-                .fold(instruction.clone(), |next, op| op.apply(&next)),
+            Edit::Prompt {
+                operations,
+                reshapes,
+                ..
+            } => {
+                let mut next = operations
+                    .iter()
+                    .fold(instruction.clone(), |next, op| op.apply(&next));
+                next.reshapes.extend(reshapes.iter().copied());
+                next
+            }
             Edit::Sketch { slot, strokes } => {
                 instruction.with_slot(*slot, SlotState::Sketch(strokes.clone()))
             }
@@ -86,12 +98,14 @@ mod tests {
         let edit = Edit::Prompt {
             text: text.into(),
             operations: interpret(text).operations,
+            reshapes: Vec::new(),
         };
         let skirt = edit.apply(&Instruction::all_text());
         assert_eq!(skirt.active().iter().filter(|&&on| on).count(), 2);
         let stale = Edit::Prompt {
             text: text.into(),
             operations: vec![SlotOperation::Remove(0)],
+            reshapes: Vec::new(),
         };
         assert_eq!(
             stale
@@ -130,5 +144,25 @@ mod tests {
         ] {
             assert_eq!(edit.apply(&start), start);
         }
+    }
+
+    #[test]
+    fn a_prompt_with_words_with_content_adds_its_reshapes_to_the_instruction() {
+        let text = "sleeves 10 cm longer";
+        let reading = interpret(text);
+        let edit = Edit::Prompt {
+            text: text.into(),
+            operations: reading.operations.clone(),
+            reshapes: reading.reshapes.clone(),
+        };
+        let start = Instruction::all_text();
+        let next = edit.apply(&start);
+        assert_eq!(next.slots, start.slots, "no slot switches");
+        assert_eq!(next.reshapes, reading.reshapes);
+        assert_eq!(
+            edit.apply(&next).reshapes.len(),
+            2,
+            "a second time, twice as long"
+        );
     }
 }

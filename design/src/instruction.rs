@@ -3,6 +3,8 @@
 use pattern::classes::PANEL_CLASS_COUNT;
 use serde::{Deserialize, Serialize};
 
+use crate::reshape::Reshape;
+
 /// What one slot asks of the network.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -24,11 +26,16 @@ impl SlotState {
     }
 }
 
-/// The prompt state of all [`PANEL_CLASS_COUNT`] slots, in slot order.
+/// The prompt state of all [`PANEL_CLASS_COUNT`] slots, in slot order, and the lengths and
+/// widths asked of the predicted panels.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Instruction {
     /// One state per slot; exactly [`PANEL_CLASS_COUNT`] of them.
     pub slots: Vec<SlotState>,
+    /// The reshapes applied to the predicted pattern, in order (none in designs saved before
+    /// they existed).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reshapes: Vec<Reshape>,
 }
 
 impl Instruction {
@@ -36,6 +43,7 @@ impl Instruction {
     pub fn all_text() -> Instruction {
         Instruction {
             slots: vec![SlotState::Text; PANEL_CLASS_COUNT],
+            reshapes: Vec::new(),
         }
     }
 
@@ -49,6 +57,7 @@ impl Instruction {
                     _ => SlotState::Off,
                 })
                 .collect(),
+            reshapes: Vec::new(),
         }
     }
 

@@ -12,6 +12,7 @@ use pattern::classes::slot_display_name;
 use crate::garment_types::{garment_display_name, slot_popularity};
 use crate::instruction::Instruction;
 use crate::operation::SlotOperation;
+use crate::reshape::{Reshape, read_reshapes};
 use crate::vocabulary::{Meaning, Modifier, Part, Polarity, longest_match};
 use crate::words::words;
 
@@ -25,6 +26,8 @@ pub struct Interpretation {
     pub understood: Vec<(String, String)>,
     /// The words (as typed) that mean nothing known.
     pub unknown: Vec<String>,
+    /// The lengths and widths asked for ([`read_reshapes`]), in text order.
+    pub reshapes: Vec<Reshape>,
 }
 
 /// Modifiers read but not yet attached to a panel name.
@@ -32,8 +35,23 @@ struct Pending {
     modifiers: Vec<(Modifier, Range<usize>)>,
 }
 
-/// Reads a prompt.
+/// Reads a prompt: its reshape clauses ([`read_reshapes`]) first, then the rest for slots.
 pub fn interpret(text: &str) -> Interpretation {
+    let reshaped = read_reshapes(text);
+    // The reshape clauses blanked out, byte for byte, so that spans stay where they were.
+    let mut blanked = text.to_string();
+    for clause in &reshaped.clauses {
+        blanked.replace_range(clause.clone(), &" ".repeat(clause.len()));
+    }
+    let mut out = read_slots(&blanked);
+    out.understood.extend(reshaped.understood);
+    out.unknown.extend(reshaped.unknown);
+    out.reshapes = reshaped.reshapes;
+    out
+}
+
+/// Reads a prompt for garment types and panels to switch on and off.
+fn read_slots(text: &str) -> Interpretation {
     let found = words(text);
     let lower: Vec<String> = found.iter().map(|w| w.text.clone()).collect();
     let mut garments = Vec::new();
@@ -178,17 +196,26 @@ fn describe_run(ops: &[SlotOperation]) -> String {
 }
 
 impl Interpretation {
-    /// The instruction after every operation, in order.
+    /// The instruction after every operation, in order, with the reshapes added to its own.
     pub fn apply(&self, instruction: &Instruction) -> Instruction {
-        self.operations
+        let mut next = self
+            .operations
             .iter()
-            .fold(instruction.clone(), |next, op| op.apply(&next))
+            .fold(instruction.clone(), |next, op| op.apply(&next));
+        next.reshapes.extend(self.reshapes.iter().copied());
+        next
     }
 
-    /// The operations in words, runs of one kind joined: "garment: jumpsuit; remove: left
-    /// front sleeve, left back sleeve"; "nothing" when there is none.
+    /// Whether the prompt asks for anything: a slot operation or a reshape.
+    pub fn asks_anything(&self) -> bool {
+        !self.operations.is_empty() || !self.reshapes.is_empty()
+    }
+
+    /// The operations in words, runs of one kind joined, then the reshapes: "garment:
+    /// jumpsuit; remove: left front sleeve, left back sleeve; sleeves: 10 cm longer"; "nothing"
+    /// when there is none.
     pub fn describe(&self) -> String {
-        if self.operations.is_empty() {
+        if !self.asks_anything() {
             return "nothing".to_string();
         }
         let kind = |op: &SlotOperation| std::mem::discriminant(op);
@@ -203,7 +230,9 @@ impl Interpretation {
             }
         }
         runs.into_iter()
+            .filter(|run| !run.is_empty())
             .map(describe_run)
+            .chain(self.reshapes.iter().map(Reshape::describe))
             .collect::<Vec<_>>()
             .join("; ")
     }
@@ -212,6 +241,29 @@ impl Interpretation {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_reshape_clause_switches_no_slot_and_the_rest_of_the_prompt_still_does() {
+        // "skirt" alone would make the dress a skirt; as the part of a reshape it does not.
+        let reading = interpret("make the skirt knee-length, no sleeves");
+        assert_eq!(reading.reshapes.len(), 1, "{reading:?}");
+        assert!(
+            reading
+                .operations
+                .iter()
+                .all(|op| matches!(op, SlotOperation::Remove(3..=6))),
+            "{reading:?}"
+        );
+        assert!(reading.unknown.is_empty(), "{reading:?}");
+        assert!(
+            reading.describe().ends_with("skirt: hem at the knee"),
+            "{}",
+            reading.describe()
+        );
+        let next = reading.apply(&Instruction::all_text());
+        assert_eq!(next.reshapes, reading.reshapes);
+        assert!(interpret("sleeves 10 cm longer").asks_anything());
+    }
     use crate::garment_types::garment_slots;
     use crate::instruction::SlotState;
     use SlotOperation::{Add, Garment, Remove};

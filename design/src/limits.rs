@@ -11,6 +11,7 @@ use crate::edit::Edit;
 use crate::garment_types::garment_slots;
 use crate::instruction::{Instruction, SlotState};
 use crate::operation::SlotOperation;
+use crate::reshape::{Change, Reshape};
 
 /// The most edits a design may hold.
 pub const MAX_EDITS: usize = 1000;
@@ -133,7 +134,36 @@ fn check_instruction(instruction: &Instruction, strokes: &mut usize) -> Result<(
             check_strokes(steps, strokes).map_err(|e| format!("slot {slot}: {e}"))?;
         }
     }
-    Ok(())
+    check_reshapes(&instruction.reshapes)
+}
+
+/// The most reshapes one instruction or prompt may carry.
+pub const MAX_RESHAPES: usize = 64;
+
+/// The longest change of length a reshape may ask for, in cm either way.
+pub const MAX_RESHAPE_CM: f64 = 200.0;
+
+/// The range of hem factors a reshape may ask for.
+pub const HEM_FACTORS: std::ops::RangeInclusive<f64> = 0.2..=5.0;
+
+fn check_reshapes(reshapes: &[Reshape]) -> Result<(), String> {
+    if reshapes.len() > MAX_RESHAPES {
+        return Err(format!(
+            "{} reshapes, at most {MAX_RESHAPES}",
+            reshapes.len()
+        ));
+    }
+    reshapes.iter().try_for_each(|r| match r.change {
+        Change::LengthBy(cm) if !cm.is_finite() || cm.abs() > MAX_RESHAPE_CM => Err(format!(
+            "a length change of {cm} cm, at most {MAX_RESHAPE_CM} either way"
+        )),
+        Change::HemBy(f) if !HEM_FACTORS.contains(&f) => Err(format!(
+            "a hem {f} times as wide, between {} and {}",
+            HEM_FACTORS.start(),
+            HEM_FACTORS.end()
+        )),
+        _ => Ok(()),
+    })
 }
 
 fn check_edit(edit: &Edit, strokes: &mut usize) -> Result<(), String> {
@@ -146,8 +176,13 @@ fn check_edit(edit: &Edit, strokes: &mut usize) -> Result<(), String> {
             check_slot(*slot)?;
             check_strokes(steps, strokes)
         }
-        Edit::Prompt { text, operations } => {
+        Edit::Prompt {
+            text,
+            operations,
+            reshapes,
+        } => {
             check_text("the prompt", text, MAX_PROMPT_CHARS)?;
+            check_reshapes(reshapes)?;
             if operations.len() > MAX_OPERATIONS {
                 return Err(format!(
                     "{} operations, at most {MAX_OPERATIONS}",
@@ -279,6 +314,7 @@ mod tests {
         d.history.push(Edit::Prompt {
             text: "make it a dress".into(),
             operations: vec![SlotOperation::Garment("dress".into())],
+            reshapes: Vec::new(),
         });
         assert_eq!(check_design(&d), Ok(()));
     }
@@ -298,9 +334,38 @@ mod tests {
             d.history.push(Edit::Prompt {
                 text: "x".into(),
                 operations: vec![SlotOperation::Garment("kilt".into())],
+                reshapes: Vec::new(),
             })
         });
         assert_eq!(r, "edit 0: unknown garment type \"kilt\"");
+        let r = reason(|d| {
+            d.history.push(Edit::Prompt {
+                text: "x".into(),
+                operations: Vec::new(),
+                reshapes: vec![crate::reshape::Reshape {
+                    part: None,
+                    change: crate::reshape::Change::LengthBy(1e6),
+                }],
+            })
+        });
+        assert!(
+            r.starts_with("edit 0: a length change of 1000000 cm"),
+            "{r}"
+        );
+        let r = reason(|d| {
+            d.history.push(Edit::Prompt {
+                text: "x".into(),
+                operations: Vec::new(),
+                reshapes: vec![crate::reshape::Reshape {
+                    part: None,
+                    change: crate::reshape::Change::LengthBy(1e6),
+                }],
+            })
+        });
+        assert!(
+            r.starts_with("edit 0: a length change of 1000000 cm"),
+            "{r}"
+        );
         let r = reason(|d| d.history.cursor = 1);
         assert_eq!(r, "history cursor 1 is past its 0 edits");
         let r = reason(|d| {

@@ -193,6 +193,7 @@ mod tests {
         d.history.push(Edit::Prompt {
             text: prompt.into(),
             operations: interpret(prompt).operations,
+            reshapes: interpret(prompt).reshapes,
         });
         d.history.push(Edit::Toggle { slot: 7, on: true });
         d.history.push(Edit::Sketch {

@@ -372,6 +372,15 @@ mod tests {
     }
 
     #[test]
+    fn the_landmarks_length_words_aim_at_are_this_body_s() {
+        use pattern::body_landmarks::{FLOOR_Y, STATURE_CM};
+        assert_eq!(FLOOR_Y, f64::from(BODY_FEET_Y));
+        let (_, hi) = aligned_mesh(BodyPose::TPose).bounds();
+        let stature = f64::from(hi.y) - FLOOR_Y;
+        assert!((stature - STATURE_CM).abs() < 0.5, "{stature}");
+    }
+
+    #[test]
     fn girth_profile_narrows_the_waist_below_the_hips() {
         assert_eq!(girth_scale(40.0), GIRTH_PROFILE[0].1);
         assert_eq!(girth_scale(-100.0), 0.90);

@@ -5,6 +5,7 @@
 //! Everything is in cm, in each panel's own 2D frame with y up. The crate knows nothing of
 //! the network or the browser and builds for native targets and wasm32.
 
+pub mod body_landmarks;
 pub mod classes;
 pub mod curve;
 pub mod edge;
@@ -19,6 +20,7 @@ pub mod normalize;
 pub mod panel;
 pub mod parameters;
 pub mod pattern;
+pub mod reshape;
 pub mod rotation;
 pub mod sampling;
 pub mod seam_truing;

@@ -7,6 +7,7 @@ mod garment_vote;
 mod instruction_prompt;
 mod outline;
 mod pattern_predictor;
+mod reshaping;
 mod scan_cloud;
 mod stage;
 
@@ -17,6 +18,7 @@ pub use pattern_predictor::{
     PatternPredictor, PredictError, PredictedPattern, RecognizedScan, prediction_to_pattern,
     prediction_to_untrued_pattern,
 };
+pub use reshaping::apply_reshapes;
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
 pub use stage::{Stage, no_pause};
 

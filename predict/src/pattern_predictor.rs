@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use design::Instruction;
 use kurbo::Point;
 use model::Device;
 use model::inference::{
@@ -15,7 +16,9 @@ use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide, TruingReport, true
 use serde_json::json;
 
 use crate::garment_vote::garment_vote;
+use crate::instruction_prompt::instruction_prompt;
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
+use crate::reshaping::apply_reshapes;
 use crate::scan_cloud::PRESENCE_VIEWS;
 use crate::stage::{Stage, no_pause};
 
@@ -53,6 +56,8 @@ pub struct PredictedPattern {
     pub output: NetworkOutput,
     /// How the seams were trued: the stitched length differences before and after.
     pub truing: TruingReport,
+    /// What each of the instruction's reshapes did (see [`apply_reshapes`]).
+    pub reshaped: Vec<String>,
 }
 
 /// A scan encoded for editing, with the network's vote on which panels it has.
@@ -199,6 +204,21 @@ impl PatternPredictor {
         self.predict_paused(scan, prompt, no_pause).await
     }
 
+    /// The pattern of `scan` under a design's `instruction`: its slots as the prompt, then its
+    /// reshapes applied ([`apply_reshapes`]); `pause` as for [`Self::predict_paused`].
+    pub async fn predict_instruction(
+        &self,
+        scan: &EncodedScan,
+        instruction: &Instruction,
+        pause: impl AsyncFn(Stage),
+    ) -> Result<PredictedPattern, PredictError> {
+        let mut predicted = self
+            .predict_paused(scan, &instruction_prompt(instruction), pause)
+            .await?;
+        predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);
+        Ok(predicted)
+    }
+
     /// The pattern of `scan` under `prompt`, awaiting `pause` after the decoder
     /// ([`Stage::Decoded`]) and after the pattern is assembled ([`Stage::Assembled`]).
     pub async fn predict_paused(
@@ -329,6 +349,7 @@ pub fn prediction_to_untrued_pattern(
         confidences: prediction.confidences.clone(),
         output: prediction,
         truing: TruingReport::default(),
+        reshaped: Vec::new(),
     }
 }
 

@@ -253,3 +253,121 @@ fn every_sample_is_predicted_with_its_seams_trued_to_a_millimetre_and_its_sides_
         }
     }
 }
+
+/// The sample's pattern before and after `prompt`, as the page and `tailor predict --prompt`
+/// make them: predicted without instruction, then decoded under the edited instruction.
+fn before_and_after(
+    predictor: &PatternPredictor,
+    sample: &str,
+    prompt: &str,
+) -> (PredictedPattern, PredictedPattern) {
+    let (scan, first) =
+        block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
+    let mut active = vec![false; model::SLOT_COUNT];
+    for slot in slots(&first) {
+        active[slot] = true;
+    }
+    let understood = interpret(prompt);
+    assert!(understood.unknown.is_empty(), "{prompt}: {understood:?}");
+    assert!(!understood.reshapes.is_empty(), "{prompt}: {understood:?}");
+    let instruction = understood.apply(&Instruction::from_active(&active));
+    let edited = block_on(predictor.predict_instruction(&scan, &instruction, no_pause)).unwrap();
+    assert_valid(&edited, prompt);
+    let apart: Vec<_> = pattern::stitch_mismatches(&edited.pattern, TRUE_WITHIN_CM)
+        .into_iter()
+        .filter(|m| !m.is_gathered())
+        .collect();
+    assert!(apart.is_empty(), "{prompt}: seams trued: {apart:?}");
+    assert!(
+        edited.reshaped.iter().all(|r| !r.contains("not done")),
+        "{prompt}: {:?}",
+        edited.reshaped
+    );
+    (first, edited)
+}
+
+/// The panels of `predicted` in `slots`.
+fn panels_in(
+    predicted: &PredictedPattern,
+    slots: std::ops::RangeInclusive<usize>,
+) -> Vec<&pattern::Panel> {
+    predicted
+        .panel_slots
+        .iter()
+        .filter(|(_, s)| slots.contains(s))
+        .map(|(name, _)| &predicted.pattern.panels[name])
+        .collect()
+}
+
+/// The heights of a panel's lowest and highest corner in the garment's frame (cm).
+fn vertical_span(panel: &pattern::Panel) -> (f64, f64) {
+    panel
+        .vertices
+        .iter()
+        .map(|v| panel.point_3d(*v)[1])
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        })
+}
+
+/// A sleeve's length: its corners' extent along their longest direction (cm).
+fn sleeve_length(panel: &pattern::Panel) -> f64 {
+    pattern::reshape::Span::of(panel, pattern::reshape::longest_direction(panel)).length()
+}
+
+#[test]
+fn sleeves_10_cm_longer_are_10_cm_longer_and_a_skirt_15_cm_shorter_is_15_cm_shorter() {
+    let predictor = predictor();
+    let (tee, longer) = before_and_after(&predictor, "tee", "sleeves 10 cm longer");
+    let gained: Vec<f64> = panels_in(&tee, 3..=6)
+        .iter()
+        .zip(panels_in(&longer, 3..=6))
+        .map(|(a, b)| sleeve_length(b) - sleeve_length(a))
+        .collect();
+    assert_eq!(gained.len(), 4);
+    assert!(gained.iter().all(|g| (g - 10.0).abs() <= 1.0), "{gained:?}");
+    let (dress, shorter) = before_and_after(&predictor, "dress", "skirt 15 cm shorter");
+    let lost: Vec<f64> = panels_in(&dress, 9..=16)
+        .iter()
+        .zip(panels_in(&shorter, 9..=16))
+        .map(|(a, b)| {
+            let ((a0, a1), (b0, b1)) = (vertical_span(a), vertical_span(b));
+            (a1 - a0) - (b1 - b0)
+        })
+        .collect();
+    assert_eq!(lost.len(), 2);
+    assert!(lost.iter().all(|l| (l - 15.0).abs() <= 1.0), "{lost:?}");
+}
+
+#[test]
+fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems() {
+    let predictor = predictor();
+    let (dress, knee) = before_and_after(&predictor, "dress", "make the skirt knee-length");
+    for (before, after) in panels_in(&dress, 9..=16)
+        .iter()
+        .zip(panels_in(&knee, 9..=16))
+    {
+        let (hem, _) = vertical_span(after);
+        // The samples were draped on the templates' body: its knee is where the landmark says.
+        assert!(
+            (hem - pattern::body_landmarks::KNEE_Y).abs() <= 5.0,
+            "hem at {hem:.1}, the knee at {:.1}",
+            pattern::body_landmarks::KNEE_Y
+        );
+        assert!(
+            vertical_span(before).0 < hem,
+            "the dress's skirt ends below the knee"
+        );
+    }
+    let (pants, wider) = before_and_after(&predictor, "pants_straight_sides", "wider legs");
+    let down = |p: &pattern::Panel| pattern::reshape::panel_direction(p, [0.0, -1.0, 0.0]).unwrap();
+    let widened: Vec<f64> = panels_in(&pants, 19..=22)
+        .iter()
+        .zip(panels_in(&wider, 19..=22))
+        .map(|(a, b)| {
+            pattern::reshape::hem_width(b, down(b)) / pattern::reshape::hem_width(a, down(a))
+        })
+        .collect();
+    assert_eq!(widened.len(), 4);
+    assert!(widened.iter().all(|w| *w >= 1.15), "{widened:?}");
+}

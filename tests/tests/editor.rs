@@ -158,6 +158,50 @@ e2e::in_both_modes!(
     cpu_a_prompt_makes_a_dress
 );
 
+/// The drawn height (cm on the sheet) of panel `name`'s sewing line.
+async fn drawn_height(page: &EditorPage, name: &str) -> f64 {
+    page.script(&format!(
+        r##"return document.querySelector("#pattern-svg g[data-panel='{name}'] .sewing-line").getBBox().height;"##
+    ))
+    .await
+    .as_f64()
+    .unwrap()
+}
+
+async fn a_knee_length_skirt_shortens_the_dress_and_undo_restores_it(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("dress", 8).await;
+    let slots = page.slots().await;
+    let before = page.outline("skirt_front").await.unwrap();
+    let (front, back) = (
+        drawn_height(&page, "skirt_front").await,
+        drawn_height(&page, "skirt_back").await,
+    );
+    page.type_prompt("make the skirt knee-length").await;
+    page.wait_for_text("#prompt-preview", "skirt: hem at the knee")
+        .await;
+    page.click_and_repredict("#prompt-apply").await;
+    assert_eq!(page.slots().await, slots, "a length changes no panel kind");
+    // The dress sample's skirt ends about 5 cm below the templates' body's knee (natively the
+    // two panels come out 8 and 10 cm shorter).
+    let (front_after, back_after) = (
+        drawn_height(&page, "skirt_front").await,
+        drawn_height(&page, "skirt_back").await,
+    );
+    assert!(front_after < front - 3.0, "{front} -> {front_after}");
+    assert!(back_after < back - 3.0, "{back} -> {back_after}");
+    assert_seams_trued(&page, 12, "the knee-length dress").await;
+    page.click_and_repredict("#undo").await;
+    assert_eq!(page.outline("skirt_front").await.unwrap(), before);
+    page.close().await;
+}
+
+e2e::in_both_modes!(
+    a_knee_length_skirt_shortens_the_dress_and_undo_restores_it:
+    webgpu_a_knee_length_skirt_shortens_the_dress,
+    cpu_a_knee_length_skirt_shortens_the_dress
+);
+
 async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
     page.open_sample("tee", TEE_SLOTS.len()).await;

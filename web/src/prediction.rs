@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use design::Instruction;
-use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, Stage, instruction_prompt};
+use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, Stage};
 
 use crate::browser::{fetch_bytes, fetch_text, yield_to_browser};
 use crate::stopwatch::Stopwatch;
@@ -66,7 +66,8 @@ impl Network {
         Ok((Rc::new(encoded), predicted))
     }
 
-    /// The pattern of an encoded scan under `instruction` (decoder only), timed on `watch`.
+    /// The pattern of an encoded scan under `instruction` (decoder only, then its reshapes),
+    /// timed on `watch`.
     pub async fn repredict(
         &self,
         scan: &EncodedScan,
@@ -74,7 +75,7 @@ impl Network {
         watch: &Stopwatch,
     ) -> Result<PredictedPattern, String> {
         self.predictor
-            .predict_paused(scan, &instruction_prompt(instruction), lap_and_yield(watch))
+            .predict_instruction(scan, instruction, lap_and_yield(watch))
             .await
             .map_err(|e| e.to_string())
     }

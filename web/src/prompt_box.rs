@@ -8,15 +8,16 @@ use leptos::prelude::*;
 pub fn PromptBox(enabled: Signal<bool>, on_edit: Callback<Edit>) -> impl IntoView {
     let text = RwSignal::new(String::new());
     let reading = Memo::new(move |_| interpret(&text.get()));
-    let can_apply = move || enabled.get() && !reading.get().operations.is_empty();
+    let can_apply = move || enabled.get() && reading.get().asks_anything();
     let apply = move || {
         if !can_apply() {
             return;
         }
-        let operations = reading.get_untracked().operations;
+        let reading = reading.get_untracked();
         on_edit.run(Edit::Prompt {
             text: text.get_untracked(),
-            operations,
+            operations: reading.operations,
+            reshapes: reading.reshapes,
         });
         text.set(String::new());
     };

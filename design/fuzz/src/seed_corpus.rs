@@ -19,6 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         d.history.push(Edit::Prompt {
             text: prompt.into(),
             operations: interpret(prompt).operations,
+            reshapes: interpret(prompt).reshapes,
         });
         d.history.push(Edit::Sketch {
             slot: 0,

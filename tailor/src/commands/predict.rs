@@ -15,7 +15,7 @@ use anyhow::{Context, Result, bail};
 use design::{Instruction, interpret};
 use futures_executor::block_on;
 use pattern::export::svg::{SvgOptions, to_svg};
-use predict::{OutlineSource, SAMPLING_SEED, instruction_prompt, no_pause, scan_cloud};
+use predict::{OutlineSource, SAMPLING_SEED, no_pause, scan_cloud};
 use scan_import::{Axis, Direction, FrameChoice, Unit, read_scan_as};
 
 use crate::predictor_weights::load_predictor;
@@ -86,8 +86,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
         if !understood.unknown.is_empty() {
             eprintln!("not understood: {}", understood.unknown.join(", "));
         }
-        if understood.operations.is_empty() {
-            bail!("the prompt {text:?} names no garment or panel this network knows");
+        if !understood.asks_anything() {
+            bail!(
+                "the prompt {text:?} names no garment or panel this network knows, and no length or width of one"
+            );
         }
         eprintln!("understood: {}", understood.describe());
         let mut active = vec![false; model::SLOT_COUNT];
@@ -95,7 +97,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
             active[*slot] = true;
         }
         let instruction = understood.apply(&Instruction::from_active(&active));
-        predicted = block_on(predictor.predict(&scan, &instruction_prompt(&instruction)))?;
+        predicted = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
+        for line in &predicted.reshaped {
+            eprintln!("reshaped: {line}");
+        }
     }
     eprintln!("{}", predicted.truing.describe());
     let pattern = &predicted.pattern;

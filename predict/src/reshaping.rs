@@ -1,0 +1,190 @@
+//! A design's reshapes ("sleeves 10 cm longer", "knee-length skirt", "wider legs") applied to
+//! the predicted panels of their part, then the seams trued again.
+//!
+//! Each panel is changed along its own length: skirts, legs and bodices downwards, sleeves along
+//! their longest side, away from the body. A hem put at a landmark of the body ("knee-length")
+//! finds the body from the garment: a bodice's top is at the templates' shoulder seam, a skirt's
+//! or trousers' top at their waist.
+
+use design::{Change, Landmark, Reshape, ReshapedPart};
+use kurbo::{Point, Vec2};
+use pattern::body_landmarks::{
+    ANKLE_Y, FLOOR_Y, KNEE_Y, MID_CALF_Y, MID_THIGH_Y, SHOULDER_SEAM_Y, WAIST_TOP_Y,
+};
+use pattern::classes::mirror_slot_pairs;
+use pattern::reshape::{
+    hem_width, lengthen, longest_direction, panel_direction, scale_hem, width_below_top,
+};
+use pattern::{Panel, true_seams};
+
+use crate::pattern_predictor::PredictedPattern;
+
+/// The class slots of each part.
+fn part_slots(part: ReshapedPart) -> std::ops::RangeInclusive<usize> {
+    match part {
+        ReshapedPart::Bodice => 0..=2,
+        ReshapedPart::Sleeves => 3..=6,
+        ReshapedPart::Skirt => 9..=16,
+        ReshapedPart::Legs => 19..=22,
+    }
+}
+
+/// The height (templates' frame) of a landmark.
+fn landmark_y(landmark: Landmark) -> f64 {
+    match landmark {
+        Landmark::MidThigh => MID_THIGH_Y,
+        Landmark::Knee => KNEE_Y,
+        Landmark::MidCalf => MID_CALF_Y,
+        Landmark::Ankle => ANKLE_Y,
+        Landmark::Floor => FLOOR_Y,
+    }
+}
+
+/// Applies `reshapes` in order to `predicted`'s panels and trues its seams again; returns one
+/// line per reshape saying what it did or why it could not.
+pub fn apply_reshapes(predicted: &mut PredictedPattern, reshapes: &[Reshape]) -> Vec<String> {
+    if reshapes.is_empty() {
+        return Vec::new();
+    }
+    let notes = reshapes
+        .iter()
+        .map(|r| match reshape(predicted, r) {
+            Ok(done) => format!("{}: {done}", r.describe()),
+            Err(why) => format!("{}: not done: {why}", r.describe()),
+        })
+        .collect();
+    predicted.truing = true_seams(&mut predicted.pattern, &mirror_slot_pairs());
+    notes
+}
+
+/// The panels (names) of `part` in the prediction.
+fn panels_of(predicted: &PredictedPattern, part: ReshapedPart) -> Vec<String> {
+    predicted
+        .panel_slots
+        .iter()
+        .filter(|(_, slot)| part_slots(part).contains(slot))
+        .map(|(name, _)| name.clone())
+        .collect()
+}
+
+/// One reshape; on failure the pattern is as it was.
+fn reshape(predicted: &mut PredictedPattern, r: &Reshape) -> Result<String, String> {
+    let part = match r.part {
+        Some(part) => part,
+        None => [ReshapedPart::Skirt, ReshapedPart::Legs]
+            .into_iter()
+            .find(|p| !panels_of(predicted, *p).is_empty())
+            .ok_or("the garment has no skirt or legs")?,
+    };
+    let names = panels_of(predicted, part);
+    if names.is_empty() {
+        return Err(format!("the garment has no {}", part.name()));
+    }
+    let offset = body_offset(predicted);
+    let before = predicted.pattern.clone();
+    let mut measured = Vec::new();
+    for name in &names {
+        let panel = predicted
+            .pattern
+            .panels
+            .get_mut(name)
+            .expect("a predicted slot's panel");
+        let along = length_direction(panel, part)
+            .ok_or_else(|| format!("{name} lies across its own length"))?;
+        let result = match r.change {
+            Change::LengthBy(cm) => lengthen(panel, along, cm).map(|_| format!("{cm:+.1} cm")),
+            Change::LengthTo(landmark) => {
+                let target = landmark_y(landmark) + offset;
+                let drop = drop_per_cm(panel, along);
+                if drop < 0.2 {
+                    return Err(format!("{name} does not hang down"));
+                }
+                let cm = (lowest_y(panel) - target) / drop;
+                lengthen(panel, along, cm).map(|_| format!("{cm:+.1} cm"))
+            }
+            Change::HemBy(factor) => {
+                scale_hem(panel, along, factor).map(|_| format!("hem ×{factor:.2}"))
+            }
+            Change::StraightHem => {
+                let factor = width_below_top(panel, along) / hem_width(panel, along);
+                scale_hem(panel, along, factor).map(|_| format!("hem ×{factor:.2}"))
+            }
+        };
+        match result {
+            Ok(what) if panel.self_intersects() => {
+                predicted.pattern = before;
+                return Err(format!("{name} {what} would cross its own outline"));
+            }
+            Ok(what) => measured.push(format!("{name} {what}")),
+            Err(e) => {
+                predicted.pattern = before;
+                return Err(format!("{name}: {}", e.0));
+            }
+        }
+    }
+    Ok(measured.join(", "))
+}
+
+/// How far (cm) the garment's body stands above the templates' body: a bodice's top against
+/// the templates' shoulder seam, else the top of the skirt, legs or waistband against their
+/// waist.
+fn body_offset(predicted: &PredictedPattern) -> f64 {
+    let top_of = |slots: &[std::ops::RangeInclusive<usize>]| {
+        predicted
+            .panel_slots
+            .iter()
+            .filter(|(_, s)| slots.iter().any(|r| r.contains(s)))
+            .filter_map(|(name, _)| predicted.pattern.panels.get(name))
+            .map(highest_y)
+            .fold(None, |m: Option<f64>, y| Some(m.map_or(y, |m| m.max(y))))
+    };
+    if let Some(shoulder) = top_of(&[part_slots(ReshapedPart::Bodice)]) {
+        return shoulder - SHOULDER_SEAM_Y;
+    }
+    top_of(&[
+        part_slots(ReshapedPart::Skirt),
+        part_slots(ReshapedPart::Legs),
+        17..=18,
+    ])
+    .map_or(0.0, |waist| waist - WAIST_TOP_Y)
+}
+
+/// The direction in `panel`'s frame from its top to its hem: down for skirts, legs and bodices;
+/// for a sleeve its longest extent, pointing away from the body's middle.
+fn length_direction(panel: &Panel, part: ReshapedPart) -> Option<Vec2> {
+    if part != ReshapedPart::Sleeves {
+        return panel_direction(panel, [0.0, -1.0, 0.0]);
+    }
+    let axis = longest_direction(panel);
+    let centre = panel.point_3d(Point::ZERO);
+    let along_3d = panel.point_3d(axis.to_point());
+    let outward = (along_3d[0] - centre[0]) * centre[0].signum();
+    Some(if outward >= 0.0 { axis } else { -axis })
+}
+
+/// How far down (cm) the garment's frame moves per cm along `along` in the panel.
+fn drop_per_cm(panel: &Panel, along: Vec2) -> f64 {
+    let (a, b) = (
+        panel.point_3d(Point::ZERO),
+        panel.point_3d(along.to_point()),
+    );
+    a[1] - b[1]
+}
+
+/// The height of a panel's lowest corner in the garment's frame.
+fn lowest_y(panel: &Panel) -> f64 {
+    panel
+        .vertices
+        .iter()
+        .map(|v| panel.point_3d(*v)[1])
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The height of a panel's highest corner in the garment's frame.
+fn highest_y(panel: &Panel) -> f64 {
+    panel
+        .vertices
+        .iter()
+        .map(|v| panel.point_3d(*v)[1])
+        .fold(f64::NEG_INFINITY, f64::max)
+}
