@@ -4,6 +4,7 @@ pub mod datagen;
 pub mod drape;
 pub mod eval;
 pub mod predict;
+pub mod predict_batch;
 pub mod quantize;
 pub mod render;
 pub mod sample;

@@ -1,11 +1,13 @@
-//! `tailor predict SCAN.glb [--prompt TEXT] -o PATTERN.json [--svg OUT.svg]`: a scan's pattern.
+//! `tailor predict SCAN.glb [--prompt TEXT] -o PATTERN.json [--svg OUT.svg]`: a scan's pattern;
+//! `tailor predict DIR|MANIFEST --out OUTDIR [--svg] [--shard I/N]`: a batch's
+//! (`predict_batch.rs`).
 //!
 //! `--unit`, `--up`, `--flip` and `--turn` replace what the reader assumes about the file's frame,
 //! as the page's frame controls do; the frame assumed is printed first.
 //!
 //! The same inference API as the web app: the scan is read and sampled, encoded once, decoded
-//! with every slot prompted (the network decides the panels), and, given a prompt, decoded
-//! again from the cached encoding under the instruction the prompt makes of that first result.
+//! under the panel set its views vote for, and, given a prompt, decoded again from the cached
+//! encoding under the instruction the prompt makes of that first result.
 
 use std::fs;
 use std::path::PathBuf;
@@ -15,25 +17,32 @@ use anyhow::{Context, Result, bail};
 use design::{Instruction, interpret};
 use futures_executor::block_on;
 use pattern::export::svg::{SvgOptions, to_svg};
-use predict::{OutlineSource, SAMPLING_SEED, no_pause, scan_cloud};
-use scan_import::{Axis, Direction, FrameChoice, Unit, read_scan_as};
+use predict::{
+    OutlineSource, PatternPredictor, PredictedPattern, SAMPLING_SEED, no_pause, scan_cloud,
+};
+use scan_import::{Axis, Direction, FrameChoice, ScanMesh, Unit, read_scan_as};
 
+use super::predict_batch::{Batch, Shard, is_batch, run_batch};
 use crate::predictor_weights::load_predictor;
 
 /// Arguments of `tailor predict`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The garment scan (.glb, or .gltf with embedded buffers).
+    /// The garment scan (.glb, or .gltf with embedded buffers); or a folder of them, or a
+    /// manifest listing them one a line, for a batch.
     scan: PathBuf,
     /// A personalization prompt, such as "no sleeves" or "make it a dress".
     #[arg(long)]
     prompt: Option<String>,
-    /// Where the predicted pattern (JSON) goes.
+    /// Where the predicted pattern (JSON) goes; for a batch, the output folder.
     #[arg(short = 'o', long = "out")]
     out: PathBuf,
-    /// Also draw the pattern as SVG here.
+    /// Also draw the pattern as SVG here (for a batch, without a value: one beside each pattern).
     #[arg(long)]
-    svg: Option<PathBuf>,
+    svg: Option<Option<PathBuf>>,
+    /// For a batch, the I-th of N deterministic parts (0/4 … 3/4).
+    #[arg(long, value_parser = Shard::parse)]
+    shard: Option<Shard>,
     /// Other trained weights (their configuration is read from `<weights>.config.json`); the
     /// committed weights, built into `tailor`, by default.
     #[arg(long)]
@@ -59,54 +68,65 @@ pub struct Args {
     turns: Vec<Axis>,
 }
 
-/// Runs the command.
+/// Runs the command: one scan, or a batch when the input is a folder or a manifest.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let bytes = fs::read(&args.scan).with_context(|| format!("reading {}", args.scan.display()))?;
     let choice = FrameChoice {
         unit: args.unit,
         up: args.up,
         flip: args.flip,
         turns: args.turns.clone(),
     };
-    let mesh = read_scan_as(&bytes, &choice).with_context(|| format!("{}", args.scan.display()))?;
     let source = if args.mask_outlines {
         OutlineSource::Mask
     } else {
         OutlineSource::Learned
     };
+    if is_batch(&args.scan) {
+        let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
+        return run_batch(
+            &predictor,
+            &Batch {
+                input: &args.scan,
+                out: &args.out,
+                svg: args.svg.is_some(),
+                shard: args.shard.unwrap_or(Shard { index: 0, count: 1 }),
+                choice: &choice,
+                seed: args.seed,
+                prompt: args.prompt.as_deref(),
+            },
+        );
+    }
+    if args.shard.is_some() {
+        bail!("--shard splits a batch: give a folder of scans or a manifest");
+    }
+    let svg = match &args.svg {
+        Some(None) => bail!("--svg needs a file name for one scan (--svg OUT.svg)"),
+        Some(Some(path)) => Some(path.clone()),
+        None => None,
+    };
+    let bytes = fs::read(&args.scan).with_context(|| format!("reading {}", args.scan.display()))?;
+    let mesh = read_scan_as(&bytes, &choice).with_context(|| format!("{}", args.scan.display()))?;
     eprintln!("frame: {}", mesh.frame.describe());
     for note in &mesh.notes {
         eprintln!("note: {note}");
     }
     let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
-    let (scan, mut predicted) =
-        block_on(predictor.predict_cloud(&scan_cloud(&mesh, args.seed), no_pause))?;
-    if let Some(text) = &args.prompt {
-        let understood = interpret(text);
-        if !understood.unknown.is_empty() {
-            eprintln!("not understood: {}", understood.unknown.join(", "));
-        }
-        if !understood.asks_anything() {
-            bail!(
-                "the prompt {text:?} names no garment or panel this network knows, and no length or width of one"
-            );
-        }
-        eprintln!("understood: {}", understood.describe());
-        let mut active = vec![false; model::SLOT_COUNT];
-        for (_, slot) in &predicted.panel_slots {
-            active[*slot] = true;
-        }
-        let instruction = understood.apply(&Instruction::from_active(&active));
-        predicted = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
-        for line in &predicted.reshaped {
-            eprintln!("reshaped: {line}");
-        }
+    let result = predict_mesh(&predictor, &mesh, args.seed, args.prompt.as_deref())?;
+    if !result.not_understood.is_empty() {
+        eprintln!("not understood: {}", result.not_understood.join(", "));
+    }
+    if let Some(understood) = &result.understood {
+        eprintln!("understood: {understood}");
+    }
+    let predicted = &result.predicted;
+    for line in &predicted.reshaped {
+        eprintln!("reshaped: {line}");
     }
     eprintln!("{}", predicted.truing.describe());
     let pattern = &predicted.pattern;
     fs::write(&args.out, pattern.to_json())
         .with_context(|| format!("writing {}", args.out.display()))?;
-    if let Some(svg) = &args.svg {
+    if let Some(svg) = &svg {
         fs::write(svg, to_svg(pattern, &SvgOptions::default()))
             .with_context(|| format!("writing {}", svg.display()))?;
     }
@@ -123,4 +143,52 @@ pub fn run(args: Args) -> Result<ExitCode> {
         args.out.display()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+/// One scan's prediction, and how its prompt was read.
+pub struct ScanPrediction {
+    /// The pattern.
+    pub predicted: PredictedPattern,
+    /// The prompt's reading, when there is a prompt.
+    pub understood: Option<String>,
+    /// The prompt's words that mean nothing known.
+    pub not_understood: Vec<String>,
+}
+
+/// The pattern of a read scan: the network's vote, then, given a prompt, the instruction it
+/// makes of that first result decoded from the cached encoding.
+pub fn predict_mesh(
+    predictor: &PatternPredictor,
+    mesh: &ScanMesh,
+    seed: u64,
+    prompt: Option<&str>,
+) -> Result<ScanPrediction> {
+    let (scan, predicted) = block_on(predictor.predict_cloud(&scan_cloud(mesh, seed), no_pause))?;
+    let Some(text) = prompt else {
+        return Ok(ScanPrediction {
+            predicted,
+            understood: None,
+            not_understood: Vec::new(),
+        });
+    };
+    let understood = interpret(text);
+    if !understood.asks_anything() {
+        let unknown = match understood.unknown.as_slice() {
+            [] => String::new(),
+            words => format!(" (not understood: {})", words.join(", ")),
+        };
+        bail!(
+            "the prompt {text:?} names no garment or panel this network knows, and no length or width of one{unknown}"
+        );
+    }
+    let mut active = vec![false; model::SLOT_COUNT];
+    for (_, slot) in &predicted.panel_slots {
+        active[*slot] = true;
+    }
+    let instruction = understood.apply(&Instruction::from_active(&active));
+    Ok(ScanPrediction {
+        predicted: block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?,
+        understood: Some(understood.describe()),
+        not_understood: understood.unknown,
+    })
 }
