@@ -8,12 +8,18 @@
 //! - `<type>/<index:05>/scan.bin`: the scan-imitation subset of it, with noise.
 //! - `<type>/<index:05>/masks.bin`: every panel's mask (fill and corner heatmap) in the
 //!   canonical frame, see [`crate::masks_file`].
+//! - `<type>/<index:05>/drape.log`: the item's drape times (`{"drape_ms": [...]}`), apart from
+//!   the data because they differ from run to run.
 //! - `<type>/<index:05>/meta.json`: written last, so its presence marks the item done: whether
 //!   it was accepted, the seed and attempt used, the panels and their class slots, the quality
 //!   figures and every rejected attempt with its reasons.
 //! - `splits/{train,valid,test_seen,test_unseen}.txt`: accepted item folders, one per line.
 //! - `stats.json`: per type, items, attempts, rejections by reason and the share of points the
-//!   scans keep; throughput.
+//!   scans keep; `stats.log`: the run's time and throughput.
+//!
+//! Everything but the `*.log` files is the same, byte for byte, for the same settings, however
+//! the run is split: a run with `shard` makes the items whose position in the type-then-index
+//! order is `index` modulo `count`, and [`merge`] joins the shards' folders.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -55,6 +61,8 @@ pub struct DatagenConfig {
     pub drape: DrapeParams,
     /// Scan-imitation settings.
     pub scan: ScanParams,
+    /// This run's part of the items, as (index, count); all of them when `None`.
+    pub shard: Option<(usize, usize)>,
 }
 
 impl DatagenConfig {
@@ -74,6 +82,7 @@ impl DatagenConfig {
             pose: BodyPose::TPose,
             drape: DrapeParams::default(),
             scan: ScanParams::default(),
+            shard: None,
         }
     }
 
@@ -156,7 +165,7 @@ pub fn generate_item(
     if let Ok(text) = fs::read_to_string(&meta_path)
         && let Ok(meta) = serde_json::from_str::<Value>(&text)
     {
-        return Ok(meta);
+        return Ok(with_drape_times(meta, &dir));
     }
     let template = templates::template(garment_type).ok_or_else(|| {
         io::Error::new(
@@ -226,22 +235,150 @@ pub fn generate_item(
                     "vertices": cloth.mesh.positions.len()},
             "body_waist_cm": crate::body::waistband_of(&pattern)
                 .map(|(y, _)| crate::body::girth_at(&body.mesh, y.round())),
-            "scan_kept_share": kept_share, "drape_ms": drape_ms, "rejected": rejected,
+            "scan_kept_share": kept_share, "rejected": rejected,
         });
+        fs::write(
+            dir.join(DRAPE_LOG),
+            json!({ "drape_ms": drape_ms }).to_string(),
+        )?;
         fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;
-        return Ok(meta);
+        return Ok(with_drape_times(meta, &dir));
     }
     let meta = json!({
         "type": garment_type, "index": index, "accepted": false,
         "split": split_of(cfg.seed, garment_type, index).name(),
-        "drape_ms": drape_ms, "rejected": rejected,
+        "rejected": rejected,
     });
     fs::create_dir_all(&dir)?;
+    fs::write(
+        dir.join(DRAPE_LOG),
+        json!({ "drape_ms": drape_ms }).to_string(),
+    )?;
     fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;
-    Ok(meta)
+    Ok(with_drape_times(meta, &dir))
 }
 
-/// Run the whole dataset in parallel; writes the manifest, splits and stats, returns the stats.
+/// Each item's drape times, kept apart from its `meta.json`.
+const DRAPE_LOG: &str = "drape.log";
+
+/// The keys of the summary that are times, written to `stats.log` rather than `stats.json`.
+const TIMING_KEYS: [&str; 4] = [
+    "elapsed_s",
+    "mean_drape_ms",
+    "accepted_per_minute",
+    "drapes_per_minute",
+];
+
+/// An item's meta record with its drape times from `drape.log` (none when it is missing).
+fn with_drape_times(mut meta: Value, dir: &Path) -> Value {
+    let times = fs::read_to_string(dir.join(DRAPE_LOG))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Value>(&t).ok())
+        .map_or(json!([]), |log| log["drape_ms"].clone());
+    meta["drape_ms"] = times;
+    meta
+}
+
+/// Writes the dataset's index from its items' meta records: the splits, `stats.json` and
+/// `stats.log` (the times, from `elapsed_s` of wall time).
+pub fn write_index(out: &Path, metas: &[Value], elapsed_s: f64) -> io::Result<Value> {
+    write_splits(out, metas)?;
+    let stats = summarize(metas, elapsed_s);
+    let mut data = stats.clone();
+    let mut times = serde_json::Map::new();
+    if let Some(o) = data.as_object_mut() {
+        for key in TIMING_KEYS {
+            if let Some(v) = o.remove(key) {
+                times.insert(key.to_string(), v);
+            }
+        }
+    }
+    fs::write(out.join("stats.json"), serde_json::to_string_pretty(&data)?)?;
+    fs::write(
+        out.join("stats.log"),
+        serde_json::to_string_pretty(&Value::Object(times))?,
+    )?;
+    Ok(stats)
+}
+
+/// Joins the folders of a dataset made in shards into `out`: every item folder copied, the
+/// index written from all of them. The shards must share one `manifest.json`.
+pub fn merge(out: &Path, shards: &[PathBuf]) -> io::Result<Value> {
+    let manifests: Vec<Vec<u8>> = shards
+        .iter()
+        .map(|s| fs::read(s.join("manifest.json")))
+        .collect::<io::Result<_>>()?;
+    if manifests.windows(2).any(|w| w[0] != w[1]) {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidData,
+            "the shards were made with different settings (their manifest.json differ)",
+        ));
+    }
+    fs::create_dir_all(out)?;
+    fs::write(out.join("manifest.json"), &manifests[0])?;
+    let mut metas = Vec::new();
+    let mut elapsed = 0.0f64;
+    for shard in shards {
+        for type_dir in sorted_dirs(shard)? {
+            let name = type_dir.file_name().unwrap_or_default().to_owned();
+            if name == "splits" {
+                continue;
+            }
+            for item in sorted_dirs(&type_dir)? {
+                let Ok(text) = fs::read_to_string(item.join("meta.json")) else {
+                    continue;
+                };
+                let target = out.join(&name).join(item.file_name().unwrap_or_default());
+                fs::create_dir_all(&target)?;
+                for file in fs::read_dir(&item)? {
+                    let file = file?.path();
+                    fs::copy(&file, target.join(file.file_name().unwrap_or_default()))?;
+                }
+                let meta: Value = serde_json::from_str(&text)
+                    .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+                metas.push(with_drape_times(meta, &item));
+            }
+        }
+        let log = fs::read_to_string(shard.join("stats.log")).unwrap_or_default();
+        let shard_elapsed = serde_json::from_str::<Value>(&log)
+            .ok()
+            .and_then(|v| v["elapsed_s"].as_f64())
+            .unwrap_or(0.0);
+        elapsed = elapsed.max(shard_elapsed);
+    }
+    // The run's order: the manifest's types in turn, each by index.
+    let manifest: Value = serde_json::from_slice(&manifests[0])
+        .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+    let types: Vec<&str> = manifest["types"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(Value::as_str)
+        .collect();
+    metas.sort_by_key(|m| {
+        let t = m["type"].as_str().unwrap_or("");
+        (
+            types.iter().position(|x| *x == t).unwrap_or(usize::MAX),
+            m["index"].as_u64().unwrap_or(0),
+        )
+    });
+    write_index(out, &metas, elapsed)
+}
+
+/// The sub-folders of `dir`, sorted.
+fn sorted_dirs(dir: &Path) -> io::Result<Vec<PathBuf>> {
+    let mut dirs: Vec<PathBuf> = fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.path()))
+        .collect::<io::Result<Vec<_>>>()?
+        .into_iter()
+        .filter(|p| p.is_dir())
+        .collect();
+    dirs.sort();
+    Ok(dirs)
+}
+
+/// Run the dataset (or its shard) in parallel; writes the manifest, splits and stats, returns
+/// the stats (times included).
 pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
     fs::create_dir_all(&cfg.out)?;
     fs::write(
@@ -257,10 +394,14 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
         }))?,
     )?;
     let body = Body::shared(cfg.pose);
+    let (shard, shards) = cfg.shard.unwrap_or((0, 1));
     let items: Vec<(String, usize)> = cfg
         .types
         .iter()
         .flat_map(|t| (0..cfg.items_of_type(t)).map(move |i| (t.clone(), i)))
+        .enumerate()
+        .filter(|(position, _)| position % shards == shard)
+        .map(|(_, item)| item)
         .collect();
     let bar = if progress {
         ProgressBar::new(items.len() as u64)
@@ -281,17 +422,10 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
         })
         .collect::<io::Result<_>>()?;
     bar.finish_and_clear();
-    let elapsed = start.elapsed().as_secs_f64();
-    write_splits(cfg, &metas)?;
-    let stats = summarize(&metas, elapsed);
-    fs::write(
-        cfg.out.join("stats.json"),
-        serde_json::to_string_pretty(&stats)?,
-    )?;
-    Ok(stats)
+    write_index(&cfg.out, &metas, start.elapsed().as_secs_f64())
 }
 
-fn write_splits(cfg: &DatagenConfig, metas: &[Value]) -> io::Result<()> {
+fn write_splits(out: &Path, metas: &[Value]) -> io::Result<()> {
     let mut lists: BTreeMap<&str, Vec<String>> = BTreeMap::new();
     for s in [
         Split::Train,
@@ -311,10 +445,10 @@ fn write_splits(cfg: &DatagenConfig, metas: &[Value]) -> io::Result<()> {
             list.push(item_dir(t, i).to_string_lossy().into_owned());
         }
     }
-    fs::create_dir_all(cfg.out.join("splits"))?;
+    fs::create_dir_all(out.join("splits"))?;
     for (name, list) in lists {
         let text: String = list.iter().map(|l| format!("{l}\n")).collect();
-        fs::write(cfg.out.join("splits").join(format!("{name}.txt")), text)?;
+        fs::write(out.join("splits").join(format!("{name}.txt")), text)?;
     }
     Ok(())
 }

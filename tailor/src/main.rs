@@ -39,6 +39,8 @@ enum Command {
     Quantize(commands::quantize::Args),
     /// Predict the sewing pattern of a garment scan, optionally personalized by a prompt.
     Predict(commands::predict::Args),
+    /// Join the outputs of `datagen --shard` or batch `predict --shard` runs.
+    Merge(commands::merge::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::Quantize(args) => commands::quantize::run(args),
         Command::Eval(args) => commands::eval::run(args),
         Command::Predict(args) => commands::predict::run(args),
+        Command::Merge(args) => commands::merge::run(args),
     };
     match result {
         Ok(code) => code,

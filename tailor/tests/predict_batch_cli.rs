@@ -1,5 +1,5 @@
 //! `tailor predict DIR --out OUTDIR`: a folder of scans, one of them broken, in one process, run
-//! again (resumed), and in two shards.
+//! again (resumed), and in two shards joined by `tailor merge`.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -143,9 +143,8 @@ fn a_folder_gives_a_pattern_per_scan_a_row_per_file_and_resumes_and_shards_alike
     );
     assert_eq!(summary(&out), rows);
 
-    // Two shards make the same files and, merged, the same rows.
-    let mut merged_rows = Vec::new();
-    let mut merged = BTreeMap::new();
+    // Two shards, merged, make the same files and the same rows.
+    let mut shards = Vec::new();
     for shard in ["0/2", "1/2"] {
         let dir = scratch(&format!("shard{}", &shard[..1]));
         tailor(&[
@@ -157,13 +156,21 @@ fn a_folder_gives_a_pattern_per_scan_a_row_per_file_and_resumes_and_shards_alike
             "--shard",
             shard,
         ]);
-        merged.extend(outputs(&dir));
-        merged_rows.extend(summary(&dir).into_iter().skip(1));
+        shards.push(dir);
     }
-    merged_rows.sort();
+    let merged = scratch("merged");
+    let mut args = vec!["merge", "--out", merged.to_str().unwrap()];
+    args.extend(shards.iter().map(|s| s.to_str().unwrap()));
+    let run = tailor(&args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     assert_eq!(
-        merged, made,
+        outputs(&merged),
+        made,
         "the shards' files are the single run's, byte for byte"
     );
-    assert_eq!(merged_rows, rows[1..].to_vec());
+    assert_eq!(summary(&merged), rows);
 }

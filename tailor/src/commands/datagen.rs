@@ -1,4 +1,5 @@
-//! `tailor datagen --out DIR --per-type N --seed S [--types ...]`: the training dataset.
+//! `tailor datagen --out DIR --per-type N --seed S [--types ...] [--shard I/N]`: the training
+//! dataset.
 //!
 //! Runs [`drape::dataset::run`] in parallel with a progress bar; an interrupted run resumes
 //! where it stopped (finished items keep their `meta.json`), and the same seed gives the same
@@ -10,6 +11,8 @@ use std::process::ExitCode;
 use anyhow::{Result, bail};
 use drape::dataset::{DatagenConfig, run as generate};
 use pattern::templates::GARMENT_TYPES;
+
+use super::shard::Shard;
 
 /// Arguments of `tailor datagen`.
 #[derive(clap::Args)]
@@ -35,6 +38,10 @@ pub struct Args {
     /// Hide the progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Make only the I-th of N deterministic parts of the items (join them with `tailor
+    /// merge`): the same files as one run, byte for byte, but the `*.log` times.
+    #[arg(long, value_parser = Shard::parse)]
+    shard: Option<Shard>,
 }
 
 /// Runs the command.
@@ -42,6 +49,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let mut cfg = DatagenConfig::new(&args.out, args.per_type, args.seed);
     cfg.points = args.points;
     cfg.per_unseen = args.per_unseen;
+    cfg.shard = args.shard.map(|s| (s.index, s.count));
     if !args.types.is_empty() {
         if let Some(bad) = args
             .types

@@ -3,11 +3,13 @@
 pub mod datagen;
 pub mod drape;
 pub mod eval;
+pub mod merge;
 pub mod predict;
 pub mod predict_batch;
 pub mod quantize;
 pub mod render;
 pub mod sample;
+pub mod shard;
 pub mod train;
 pub mod validate;
 

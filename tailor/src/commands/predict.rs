@@ -22,7 +22,8 @@ use predict::{
 };
 use scan_import::{Axis, Direction, FrameChoice, ScanMesh, Unit, read_scan_as};
 
-use super::predict_batch::{Batch, Shard, is_batch, run_batch};
+use super::predict_batch::{Batch, is_batch, run_batch};
+use super::shard::Shard;
 use crate::predictor_weights::load_predictor;
 
 /// Arguments of `tailor predict`.

@@ -28,36 +28,7 @@ use predict::PatternPredictor;
 use scan_import::{FrameChoice, read_scan_as};
 
 use super::predict::predict_mesh;
-
-/// One of N deterministic parts of a batch.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Shard {
-    /// Which part, from 0.
-    pub index: usize,
-    /// How many parts.
-    pub count: usize,
-}
-
-impl Shard {
-    /// Reads `I/N` with I < N.
-    pub fn parse(text: &str) -> Result<Shard, String> {
-        let bad = || format!("{text:?} is not a shard: write I/N, such as 0/4, with I below N");
-        let (i, n) = text.split_once('/').ok_or_else(bad)?;
-        let (index, count) = (
-            i.trim().parse().map_err(|_| bad())?,
-            n.trim().parse().map_err(|_| bad())?,
-        );
-        if count == 0 || index >= count {
-            return Err(bad());
-        }
-        Ok(Shard { index, count })
-    }
-
-    /// Whether the item at `position` of the whole list is this shard's.
-    pub fn takes(self, position: usize) -> bool {
-        position % self.count == self.index
-    }
-}
+use super::shard::Shard;
 
 /// The header of `summary.csv`.
 const HEADER: &str = "file,frame,panels,confidences,seconds,error";
@@ -97,6 +68,7 @@ pub fn batch_scans(input: &Path) -> Result<Vec<(PathBuf, String)>> {
     if input.is_dir() {
         let mut paths = Vec::new();
         collect_scans(input, &mut paths)?;
+        paths.sort();
         for path in paths {
             let relative = path.strip_prefix(input).unwrap_or(&path).with_extension("");
             let name = relative
@@ -160,8 +132,8 @@ fn collect_scans(dir: &Path, out: &mut Vec<PathBuf>) -> Result<()> {
 
 /// One row of the summary.
 #[derive(Clone, Debug, Default, PartialEq)]
-struct Row {
-    file: String,
+pub(crate) struct Row {
+    pub(crate) file: String,
     frame: String,
     panels: String,
     confidences: String,
@@ -213,7 +185,7 @@ fn csv_fields(line: &str) -> Vec<String> {
 }
 
 /// The rows of an existing summary, by file.
-fn read_summary(path: &Path) -> BTreeMap<String, Row> {
+pub(crate) fn read_summary(path: &Path) -> BTreeMap<String, Row> {
     let Ok(text) = fs::read_to_string(path) else {
         return BTreeMap::new();
     };
@@ -237,7 +209,7 @@ fn read_summary(path: &Path) -> BTreeMap<String, Row> {
 }
 
 /// Writes the whole summary (to a temporary file renamed over it, so a stop never leaves half).
-fn write_summary(path: &Path, rows: &[Row]) -> Result<()> {
+pub(crate) fn write_summary(path: &Path, rows: &[Row]) -> Result<()> {
     let mut text = String::from(HEADER);
     text.push('\n');
     for row in rows {
@@ -366,18 +338,6 @@ fn predict_one(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn shards_split_a_list_into_disjoint_parts_and_bad_ones_are_refused() {
-        let shards: Vec<Shard> = (0..3).map(|i| Shard { index: i, count: 3 }).collect();
-        for k in 0..10 {
-            assert_eq!(shards.iter().filter(|s| s.takes(k)).count(), 1);
-        }
-        assert_eq!(Shard::parse("1/4"), Ok(Shard { index: 1, count: 4 }));
-        for bad in ["4/4", "1", "a/2", "0/0"] {
-            assert!(Shard::parse(bad).unwrap_err().contains("I/N"), "{bad}");
-        }
-    }
 
     #[test]
     fn csv_fields_with_commas_and_quotes_round_trip() {
