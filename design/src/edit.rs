@@ -51,13 +51,7 @@ impl Edit {
                 operations,
                 reshapes,
                 ..
-            } => {
-                let mut next = operations
-                    .iter()
-                    .fold(instruction.clone(), |next, op| op.apply(&next));
-                next.reshapes.extend(reshapes.iter().copied());
-                next
-            }
+            } => instruction.after_prompt(operations, reshapes),
             Edit::Sketch { slot, strokes } => {
                 instruction.with_slot(*slot, SlotState::Sketch(strokes.clone()))
             }

@@ -3,6 +3,7 @@
 use pattern::classes::PANEL_CLASS_COUNT;
 use serde::{Deserialize, Serialize};
 
+use crate::operation::SlotOperation;
 use crate::reshape::Reshape;
 
 /// What one slot asks of the network.
@@ -80,6 +81,16 @@ impl Instruction {
         if let Some(s) = next.slots.get_mut(slot) {
             *s = state;
         }
+        next
+    }
+
+    /// The instruction after a prompt read as `operations` (in order) and `reshapes` (added
+    /// after its own).
+    pub fn after_prompt(&self, operations: &[SlotOperation], reshapes: &[Reshape]) -> Instruction {
+        let mut next = operations
+            .iter()
+            .fold(self.clone(), |next, op| op.apply(&next));
+        next.reshapes.extend(reshapes.iter().copied());
         next
     }
 

@@ -198,12 +198,7 @@ fn describe_run(ops: &[SlotOperation]) -> String {
 impl Interpretation {
     /// The instruction after every operation, in order, with the reshapes added to its own.
     pub fn apply(&self, instruction: &Instruction) -> Instruction {
-        let mut next = self
-            .operations
-            .iter()
-            .fold(instruction.clone(), |next, op| op.apply(&next));
-        next.reshapes.extend(self.reshapes.iter().copied());
-        next
+        instruction.after_prompt(&self.operations, &self.reshapes)
     }
 
     /// Whether the prompt asks for anything: a slot operation or a reshape.

@@ -358,14 +358,11 @@ mod tests {
                 operations: Vec::new(),
                 reshapes: vec![crate::reshape::Reshape {
                     part: None,
-                    change: crate::reshape::Change::LengthBy(1e6),
+                    change: crate::reshape::Change::HemBy(9.0),
                 }],
             })
         });
-        assert!(
-            r.starts_with("edit 0: a length change of 1000000 cm"),
-            "{r}"
-        );
+        assert!(r.starts_with("edit 0: a hem 9 times as wide"), "{r}");
         let r = reason(|d| d.history.cursor = 1);
         assert_eq!(r, "history cursor 1 is past its 0 edits");
         let r = reason(|d| {

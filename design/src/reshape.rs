@@ -229,6 +229,14 @@ fn is_change(t: Token) -> bool {
     )
 }
 
+/// The number two words of `text` make around a point between them ("5.5"), if they do.
+fn decimal_of(text: &str, whole: &Word, fraction: &Word) -> Option<f64> {
+    let digits = |w: &Word| !w.text.is_empty() && w.text.chars().all(|c| c.is_ascii_digit());
+    (&text[whole.span.end..fraction.span.start] == "." && digits(whole) && digits(fraction))
+        .then(|| format!("{}.{}", whole.text, fraction.text).parse().ok())
+        .flatten()
+}
+
 /// The clauses of `text` as ranges of its words: split at punctuation between words and at
 /// "and", "then" and "but" (a decimal point between two numbers does not split).
 fn clauses(text: &str, found: &[Word]) -> Vec<Range<usize>> {
@@ -239,9 +247,9 @@ fn clauses(text: &str, found: &[Word]) -> Vec<Range<usize>> {
         let gap_after = found
             .get(i + 1)
             .map(|next| &text[found[i].span.end..next.span.start]);
-        let decimal = gap_after == Some(".")
-            && found[i].text.chars().all(|c| c.is_ascii_digit())
-            && found[i + 1].text.starts_with(|c: char| c.is_ascii_digit());
+        let decimal = found
+            .get(i + 1)
+            .is_some_and(|next| decimal_of(text, &found[i], next).is_some());
         let punctuated =
             gap_after.is_some_and(|g| g.contains([',', ';', '.', '!', '?'])) && !decimal;
         if joiner {
@@ -267,16 +275,10 @@ pub fn read_reshapes(text: &str) -> ReadReshapes {
         let mut unknown = Vec::new();
         let mut i = 0;
         while i < ws.len() {
-            // A decimal number is two words around a point: "5.5".
-            let decimal = ws.get(i + 2).and_then(|after| {
-                let gap = &text[ws[i].span.end..ws[i + 1].span.start];
-                let joined = format!("{}.{}", ws[i].text, ws[i + 1].text);
-                (gap == ".")
-                    .then(|| joined.parse::<f64>().ok())
-                    .flatten()
-                    .map(|n| (n, after))
-            });
-            if let Some((n, _)) = decimal {
+            let decimal = ws
+                .get(i + 1)
+                .and_then(|next| decimal_of(text, &ws[i], next));
+            if let Some(n) = decimal {
                 tokens.push((Token::Number(n), ws[i].span.start..ws[i + 1].span.end));
                 i += 2;
                 continue;

@@ -99,7 +99,7 @@ fn reshape(predicted: &mut PredictedPattern, r: &Reshape) -> Result<String, Stri
                 if drop < 0.2 {
                     return Err(format!("{name} does not hang down"));
                 }
-                let cm = (lowest_y(panel) - target) / drop;
+                let cm = (height_range(panel).0 - target) / drop;
                 lengthen(panel, along, cm).map(|_| format!("{cm:+.1} cm"))
             }
             Change::HemBy(factor) => {
@@ -135,7 +135,7 @@ fn body_offset(predicted: &PredictedPattern) -> f64 {
             .iter()
             .filter(|(_, s)| slots.iter().any(|r| r.contains(s)))
             .filter_map(|(name, _)| predicted.pattern.panels.get(name))
-            .map(highest_y)
+            .map(|p| height_range(p).1)
             .fold(None, |m: Option<f64>, y| Some(m.map_or(y, |m| m.max(y))))
     };
     if let Some(shoulder) = top_of(&[part_slots(ReshapedPart::Bodice)]) {
@@ -171,20 +171,13 @@ fn drop_per_cm(panel: &Panel, along: Vec2) -> f64 {
     a[1] - b[1]
 }
 
-/// The height of a panel's lowest corner in the garment's frame.
-fn lowest_y(panel: &Panel) -> f64 {
+/// The heights of a panel's lowest and highest corner in the garment's frame.
+fn height_range(panel: &Panel) -> (f64, f64) {
     panel
         .vertices
         .iter()
         .map(|v| panel.point_3d(*v)[1])
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// The height of a panel's highest corner in the garment's frame.
-fn highest_y(panel: &Panel) -> f64 {
-    panel
-        .vertices
-        .iter()
-        .map(|v| panel.point_3d(*v)[1])
-        .fold(f64::NEG_INFINITY, f64::max)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        })
 }
