@@ -302,8 +302,18 @@ pub fn write_index(out: &Path, metas: &[Value], elapsed_s: f64) -> io::Result<Va
 }
 
 /// Joins the folders of a dataset made in shards into `out`: every item folder copied, the
-/// index written from all of them. The shards must share one `manifest.json`.
+/// index written from all of them. The shards must share one `manifest.json` and be finished
+/// (their `stats.json` written).
 pub fn merge(out: &Path, shards: &[PathBuf]) -> io::Result<Value> {
+    if let Some(unfinished) = shards.iter().find(|s| !s.join("stats.json").is_file()) {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidData,
+            format!(
+                "the shard {} is unfinished (it has no stats.json yet): run it again, it resumes",
+                unfinished.display()
+            ),
+        ));
+    }
     let manifests: Vec<Vec<u8>> = shards
         .iter()
         .map(|s| fs::read(s.join("manifest.json")))

@@ -3,6 +3,7 @@
 mod commands;
 mod evaluation;
 mod loss_plot;
+mod peak_memory;
 mod predictor_weights;
 
 use std::process::ExitCode;

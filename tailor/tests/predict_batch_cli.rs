@@ -1,30 +1,17 @@
 //! `tailor predict DIR --out OUTDIR`: a folder of scans, one of them broken, in one process, run
 //! again (resumed), and in two shards joined by `tailor merge`.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn tailor(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tailor"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir()
-        .join(format!("tailor-batch-{}", std::process::id()))
-        .join(name);
-    let _ = fs::remove_dir_all(&dir);
-    fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{scratch, summary_rows as summary, tailor};
 
 /// A folder with two sample scans (one in a subfolder) and a file that is no scan.
 fn scans() -> PathBuf {
-    let dir = scratch("scans");
+    let dir = scratch("batch", "scans");
     let samples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../public/samples");
     fs::create_dir_all(dir.join("tops")).unwrap();
     fs::copy(samples.join("tee.glb"), dir.join("tops/tee.glb")).unwrap();
@@ -47,46 +34,10 @@ fn outputs(dir: &Path) -> BTreeMap<String, Vec<u8>> {
         .collect()
 }
 
-/// A CSV line's fields (commas inside quotes kept, doubled quotes undone).
-fn fields(line: &str) -> Vec<String> {
-    let mut out = vec![String::new()];
-    let mut quoted = false;
-    let mut last = ' ';
-    for c in line.chars() {
-        match c {
-            '"' if quoted => quoted = false,
-            '"' => {
-                if last == '"' {
-                    out.last_mut().unwrap().push('"');
-                }
-                quoted = true;
-            }
-            ',' if !quoted => out.push(String::new()),
-            c => out.last_mut().unwrap().push(c),
-        }
-        last = c;
-    }
-    out
-}
-
-/// The summary's rows as fields, the seconds column blanked.
-fn summary(dir: &Path) -> Vec<Vec<String>> {
-    fs::read_to_string(dir.join("summary.csv"))
-        .unwrap()
-        .lines()
-        .map(|l| {
-            let mut f = fields(l);
-            assert_eq!(f.len(), 6, "{l}");
-            f[4] = String::new();
-            f
-        })
-        .collect()
-}
-
 #[test]
 fn a_folder_gives_a_pattern_per_scan_a_row_per_file_and_resumes_and_shards_alike() {
     let input = scans();
-    let out = scratch("all");
+    let out = scratch("batch", "all");
     let run = tailor(&[
         "predict",
         input.to_str().unwrap(),
@@ -146,7 +97,7 @@ fn a_folder_gives_a_pattern_per_scan_a_row_per_file_and_resumes_and_shards_alike
     // Two shards, merged, make the same files and the same rows.
     let mut shards = Vec::new();
     for shard in ["0/2", "1/2"] {
-        let dir = scratch(&format!("shard{}", &shard[..1]));
+        let dir = scratch("batch", &format!("shard{}", &shard[..1]));
         tailor(&[
             "predict",
             input.to_str().unwrap(),
@@ -158,7 +109,7 @@ fn a_folder_gives_a_pattern_per_scan_a_row_per_file_and_resumes_and_shards_alike
         ]);
         shards.push(dir);
     }
-    let merged = scratch("merged");
+    let merged = scratch("batch", "merged");
     let mut args = vec!["merge", "--out", merged.to_str().unwrap()];
     args.extend(shards.iter().map(|s| s.to_str().unwrap()));
     let run = tailor(&args);

@@ -13,6 +13,7 @@ use drape::dataset::{DatagenConfig, run as generate};
 use pattern::templates::GARMENT_TYPES;
 
 use super::shard::Shard;
+use crate::peak_memory::peak_memory_clause;
 
 /// Arguments of `tailor datagen`.
 #[derive(clap::Args)]
@@ -66,14 +67,15 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let stats = generate(&cfg, !args.quiet)?;
     let num = |k: &str| stats[k].as_f64().unwrap_or(0.0);
     println!(
-        "{} of {} items accepted; {} drapes, {:.0} ms each; {:.1} accepted garments/min, {:.1} drapes/min; scans keep {:.1}% of the points",
+        "{} of {} items accepted; {} drapes, {:.0} ms each; {:.1} accepted garments/min, {:.1} drapes/min; scans keep {:.1}% of the points{}",
         stats["accepted"],
         stats["items"],
         stats["drapes"],
         num("mean_drape_ms"),
         num("accepted_per_minute"),
         num("drapes_per_minute"),
-        100.0 * num("scan_kept_share")
+        100.0 * num("scan_kept_share"),
+        peak_memory_clause()
     );
     for (t, s) in stats["per_type"].as_object().into_iter().flatten() {
         println!(

@@ -29,6 +29,7 @@ use scan_import::{FrameChoice, read_scan_as};
 
 use super::predict::predict_mesh;
 use super::shard::Shard;
+use crate::peak_memory::peak_memory_clause;
 
 /// The header of `summary.csv`.
 const HEADER: &str = "file,frame,panels,confidences,seconds,error";
@@ -274,10 +275,11 @@ pub fn run_batch(predictor: &PatternPredictor, batch: &Batch) -> Result<ExitCode
     write_summary(&summary_path, &rows)?;
     bar.finish_and_clear();
     println!(
-        "{} scans, {} failed -> {}",
+        "{} scans, {} failed -> {}{}",
         scans.len(),
         failed,
-        summary_path.display()
+        summary_path.display(),
+        peak_memory_clause()
     );
     Ok(if failed == 0 {
         ExitCode::SUCCESS
