@@ -74,6 +74,15 @@ ensure_chromium() {
   fi
 }
 
+# Debian's Slurm and munge, for the test that runs scripts/slurm/ on a single-node cluster.
+ensure_slurm() {
+  if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null ||
+    ! command -v munged >/dev/null || ! command -v sbatch >/dev/null; then
+    say "installing Debian's slurm-wlm and munge"
+    apt_install slurm-wlm munge
+  fi
+}
+
 # Python's ezdxf, the second reader of the DXF-ASTM export in the tests.
 EZDXF_VERSION="1.4.5"
 ensure_ezdxf() {
