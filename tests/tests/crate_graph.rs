@@ -9,11 +9,12 @@ use std::process::Command;
 use e2e::checkout_dir;
 use serde_json::Value;
 
-/// `cargo metadata` of the workspace.
+/// `cargo metadata` of the workspace, as `Cargo.lock` pins it (the first run on a machine
+/// downloads the manifests of the packages that no build here needs, such as Android's).
 fn metadata() -> Value {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let output = Command::new(cargo)
-        .args(["metadata", "--format-version", "1", "--offline"])
+        .args(["metadata", "--format-version", "1", "--locked"])
         .current_dir(checkout_dir())
         .output()
         .expect("cargo metadata runs");
