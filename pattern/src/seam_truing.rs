@@ -125,11 +125,27 @@ impl TruingReport {
 /// outline cross itself, the stitches that differ most (relative to their length) are left as
 /// they were, one at a time, until it does not. Returns what it did.
 pub fn true_seams(pattern: &mut Pattern, mirror_pairs: &[(&str, &str)]) -> TruingReport {
+    true_seams_holding(pattern, mirror_pairs, &[], &[])
+}
+
+/// How much less a vertex of a held panel moves than a free one, in [`true_seams_holding`].
+const HELD_WEIGHT: f64 = 1000.0;
+
+/// [`true_seams`], with the panels named in `held` (a panel the user just drew) moving a
+/// thousandth as much as the others, so that the panels stitched to them adapt, and the
+/// stitches numbered in `flat` trued even where they now look gathered (they were flat before
+/// the user's drawing).
+pub fn true_seams_holding(
+    pattern: &mut Pattern,
+    mirror_pairs: &[(&str, &str)],
+    held: &[&str],
+    flat: &[usize],
+) -> TruingReport {
     let original = pattern.clone();
     let (gathered, mut worst_first): (Vec<StitchMismatch>, Vec<StitchMismatch>) =
         stitch_mismatches(&original, f64::NEG_INFINITY)
             .into_iter()
-            .partition(StitchMismatch::is_gathered);
+            .partition(|m| m.is_gathered() && !flat.contains(&m.stitch));
     let before: Vec<f64> = worst_first
         .iter()
         .map(StitchMismatch::difference_cm)
@@ -147,7 +163,7 @@ pub fn true_seams(pattern: &mut Pattern, mirror_pairs: &[(&str, &str)]) -> Truin
         let mut trial = original.clone();
         let (mirrors, not_mirrored) = mirror(&mut trial, mirror_pairs);
         let skipped: Vec<usize> = report.gathered.iter().chain(&left_out).copied().collect();
-        equalize_lengths(&mut trial, &mirrors, &skipped);
+        equalize_lengths(&mut trial, &mirrors, &skipped, held);
         match damage(&original, &trial) {
             None => {
                 *pattern = trial;
@@ -476,11 +492,12 @@ struct SolvedEdge {
 
 /// Moves the vertices of `pattern` the least so that every stitch's edges (but those of the
 /// stitches `left_out`) are equally long, keeping the right panel of every mirror a reflection
-/// of the left one.
+/// of the left one; the vertices of the `held` panels weigh [`HELD_WEIGHT`] times more.
 fn equalize_lengths(
     pattern: &mut Pattern,
     mirrors: &[(String, String, MirrorMatch)],
     left_out: &[usize],
+    held: &[&str],
 ) {
     // 1. Variables: the vertices of every panel that is not the right side of a mirror.
     let mut sources: BTreeMap<(String, usize), Source> = BTreeMap::new();
@@ -494,7 +511,11 @@ fn equalize_lengths(
         for v in loop_vertices(panel) {
             sources.entry((name.clone(), v)).or_insert_with(|| {
                 x.push(panel.vertices[v]);
-                weight.push(1.0);
+                weight.push(if held.contains(&name.as_str()) {
+                    HELD_WEIGHT
+                } else {
+                    1.0
+                });
                 Source::Free(x.len() - 1)
             });
         }

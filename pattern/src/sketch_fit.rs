@@ -1,0 +1,407 @@
+//! A panel's outline fitted to a drawn silhouette, keeping its edges (so its stitches), and the
+//! fidelity of an outline to a silhouette.
+//!
+//! The fit: the silhouette is oriented as the panel's loop, centred on the panel's bounding box
+//! and scaled so that its larger side is the panel's larger side (the sketch gives the shape, the
+//! panel keeps its size). Both loops are resampled by arc length and the silhouette turned (a
+//! cyclic shift) to where it lies closest to the panel; each corner of the panel then moves to the
+//! silhouette's point at the corner's share of the loop's length, and each edge follows the piece
+//! of silhouette between its corners: straight where that piece is, else the cubic through its
+//! points at a third and two thirds of its length.
+
+use kurbo::{CubicBez, ParamCurve, Point, Rect, Vec2};
+
+use crate::curve::{Curve, absolute_to_relative};
+use crate::geometry::{polygon_self_intersects, polygon_signed_area};
+use crate::panel::Panel;
+
+/// Points to which both loops are resampled for the turn and the corners' places.
+const LOOP_SAMPLES: usize = 256;
+
+/// A piece of silhouette whose points stray from their chord by less than this share of the
+/// chord is drawn as a straight edge.
+const STRAIGHT_SHARE: f64 = 0.02;
+
+/// How far round the loop a corner looks for a sharp turn of the silhouette: this share of the
+/// way to its nearer neighbour corner.
+const CORNER_REACH: f64 = 0.45;
+
+/// The least turn (degrees) of the silhouette that takes a corner.
+const CORNER_TURN_DEGREES: f64 = 25.0;
+
+/// The grid (cells a side) on which [`silhouette_iou`] compares two shapes.
+const IOU_GRID: usize = 96;
+
+/// Why a silhouette could not shape a panel.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SketchFitError {
+    /// Fewer than three distinct points, or no extent.
+    TooSmall,
+    /// The fitted outline would cross itself (the sketch crosses itself, or folds where the
+    /// panel's corners fall).
+    CrossesItself,
+}
+
+impl std::fmt::Display for SketchFitError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SketchFitError::TooSmall => write!(f, "the sketch has no area to shape a panel with"),
+            SketchFitError::CrossesItself => write!(
+                f,
+                "the panel drawn along the sketch would cross itself: draw one closed outline"
+            ),
+        }
+    }
+}
+
+/// `panel` reshaped along the closed `silhouette` (any size and place: it is fitted to the
+/// panel's bounding box), with the same vertices, edges and placement in 3D.
+pub fn fit_to_silhouette(panel: &Panel, silhouette: &[Point]) -> Result<Panel, SketchFitError> {
+    let mut sketch: Vec<Point> = silhouette
+        .iter()
+        .copied()
+        .filter(|p| p.x.is_finite() && p.y.is_finite())
+        .collect();
+    sketch.dedup_by(|a, b| a.distance(*b) < 1e-9);
+    let sketch_box = bounds(&sketch);
+    let panel_loop = panel.flatten(0.05);
+    let panel_box = bounds(&panel_loop);
+    let extent = |r: Rect| r.width().max(r.height());
+    if sketch.len() < 3 || extent(sketch_box) < 1e-9 || polygon_signed_area(&sketch).abs() < 1e-12 {
+        return Err(SketchFitError::TooSmall);
+    }
+    // 1. The silhouette in the panel's place and size, going round the same way.
+    let scale = extent(panel_box) / extent(sketch_box);
+    let (from, to) = (sketch_box.center(), panel_box.center());
+    for p in &mut sketch {
+        *p = to + (*p - from) * scale;
+    }
+    if polygon_signed_area(&sketch).signum() != panel.signed_area().signum() {
+        sketch.reverse();
+    }
+    // 2. Both loops by arc length, from the panel's first corner; the silhouette turned to fit.
+    let (panel_samples, corner_shares) = panel_loop_by_length(panel);
+    let sketch_loop = LoopByLength::new(&sketch);
+    let shift = (0..LOOP_SAMPLES)
+        .map(|s| s as f64 / LOOP_SAMPLES as f64)
+        .min_by(|a, b| {
+            let cost = |shift: f64| -> f64 {
+                panel_samples
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| {
+                        let share = k as f64 / LOOP_SAMPLES as f64 + shift;
+                        p.distance_squared(sketch_loop.at(share))
+                    })
+                    .sum()
+            };
+            cost(*a).total_cmp(&cost(*b))
+        })
+        .unwrap_or(0.0);
+    // 3. Each corner at its share of the turned silhouette, or at the sharpest turn of the
+    // silhouette near there (where the drawer put a corner).
+    let edge_count = panel.edges.len();
+    let shares: Vec<f64> = (0..edge_count)
+        .map(|i| {
+            let here = corner_shares[i] + shift;
+            let gap = |j: usize| (corner_shares[j] - corner_shares[i]).rem_euclid(1.0);
+            let (next, previous) = (
+                gap((i + 1) % edge_count),
+                1.0 - gap((i + edge_count - 1) % edge_count),
+            );
+            let reach = CORNER_REACH * next.min(previous).min(0.5);
+            sketch_loop.sharpest_turn_near(here, reach).unwrap_or(here)
+        })
+        .collect();
+    // 4. Corners onto the silhouette, edges along it.
+    let mut fitted = panel.clone();
+    for (i, edge) in panel.edges.iter().enumerate() {
+        fitted.vertices[edge.start()] = sketch_loop.at(shares[i]);
+    }
+    for (i, edge) in fitted.edges.iter_mut().enumerate() {
+        let (s0, s1) = (shares[i], shares[(i + 1) % edge_count]);
+        let span = (s1 - s0).rem_euclid(1.0);
+        let span = if span == 0.0 { 1.0 } else { span };
+        let at = |t: f64| sketch_loop.at(s0 + span * t);
+        edge.curve = curve_along(at);
+    }
+    let outline = fitted.flatten(0.05);
+    if polygon_self_intersects(&outline) || polygon_signed_area(&outline).abs() < 1e-9 {
+        return Err(SketchFitError::CrossesItself);
+    }
+    Ok(fitted)
+}
+
+/// How well `panel`'s outline follows `silhouette`: the intersection over union of the two
+/// shapes, each scaled to fill the unit square by its bounding box (so position and size do not
+/// count, proportions do), on a 96 × 96 grid. 0 when either has no extent.
+pub fn silhouette_iou(panel: &Panel, silhouette: &[Point]) -> f64 {
+    shape_iou(&panel.flatten(0.05), silhouette)
+}
+
+/// [`silhouette_iou`] of two closed polygons.
+pub fn shape_iou(outline: &[Point], silhouette: &[Point]) -> f64 {
+    let unit = |points: &[Point]| -> Option<Vec<Point>> {
+        let r = bounds(points);
+        (points.len() >= 3 && r.width() > 1e-9 && r.height() > 1e-9).then(|| {
+            points
+                .iter()
+                .map(|p| Point::new((p.x - r.x0) / r.width(), (p.y - r.y0) / r.height()))
+                .collect()
+        })
+    };
+    let (Some(a), Some(b)) = (unit(outline), unit(silhouette)) else {
+        return 0.0;
+    };
+    let (mut both, mut either) = (0usize, 0usize);
+    for row in 0..IOU_GRID {
+        for col in 0..IOU_GRID {
+            let p = Point::new(
+                (col as f64 + 0.5) / IOU_GRID as f64,
+                (row as f64 + 0.5) / IOU_GRID as f64,
+            );
+            let (in_a, in_b) = (contains(&a, p), contains(&b, p));
+            both += usize::from(in_a && in_b);
+            either += usize::from(in_a || in_b);
+        }
+    }
+    if either == 0 {
+        0.0
+    } else {
+        both as f64 / either as f64
+    }
+}
+
+/// The closed polyline of a sketch given as stroke steps (`dx, dy, pen`, as the sketch encoder
+/// reads them: each step moves from the previous point), y up.
+pub fn silhouette_of_steps(steps: &[[f32; 3]]) -> Vec<Point> {
+    let mut at = Point::ZERO;
+    steps
+        .iter()
+        .map(|s| {
+            at += Vec2::new(f64::from(s[0]), f64::from(s[1]));
+            at
+        })
+        .collect()
+}
+
+/// The edge along the piece of silhouette `along(t)`, t from 0 to 1: straight where the piece
+/// keeps to its chord, else the cubic through its points at t = 0, 1/3, 2/3 and 1.
+fn curve_along(along: impl Fn(f64) -> Point) -> Curve {
+    let (a, p1, p2, b) = (along(0.0), along(1.0 / 3.0), along(2.0 / 3.0), along(1.0));
+    let chord = b - a;
+    let length = chord.hypot();
+    if length < 1e-9 {
+        return Curve::Straight;
+    }
+    let stray = (1..16)
+        .map(|k| {
+            let p = along(k as f64 / 16.0);
+            ((p - a).cross(chord) / length).abs()
+        })
+        .fold(0.0, f64::max);
+    if stray < STRAIGHT_SHARE * length {
+        return Curve::Straight;
+    }
+    // B(1/3) = (8a + 12c1 + 6c2 + b) / 27 and B(2/3) = (a + 6c1 + 12c2 + 8b) / 27, solved.
+    let r1 = p1.to_vec2() * 27.0 - a.to_vec2() * 8.0 - b.to_vec2();
+    let r2 = p2.to_vec2() * 27.0 - a.to_vec2() - b.to_vec2() * 8.0;
+    let c1 = ((r1 * 2.0 - r2) / 18.0).to_point();
+    let c2 = ((r2 * 2.0 - r1) / 18.0).to_point();
+    debug_assert!(CubicBez::new(a, c1, c2, b).eval(1.0 / 3.0).distance(p1) < 1e-6);
+    Curve::Cubic {
+        control1: absolute_to_relative(a, b, c1),
+        control2: absolute_to_relative(a, b, c2),
+    }
+}
+
+/// The panel's loop resampled at [`LOOP_SAMPLES`] points by arc length from its first corner,
+/// and each edge's start as a share of the loop's length.
+fn panel_loop_by_length(panel: &Panel) -> (Vec<Point>, Vec<f64>) {
+    let mut points = Vec::new();
+    let mut corner_lengths = Vec::new();
+    let mut walked = 0.0;
+    for i in 0..panel.edges.len() {
+        corner_lengths.push(walked);
+        let flat = crate::geometry::flatten_path(&panel.edge_path(i), 0.02);
+        for pair in flat.windows(2) {
+            walked += pair[0].distance(pair[1]);
+        }
+        let keep = flat.len().saturating_sub(1);
+        points.extend_from_slice(&flat[..keep]);
+    }
+    let whole = LoopByLength::new(&points);
+    let samples = (0..LOOP_SAMPLES)
+        .map(|k| whole.at(k as f64 / LOOP_SAMPLES as f64))
+        .collect();
+    let shares = corner_lengths
+        .iter()
+        .map(|l| l / walked.max(1e-12))
+        .collect();
+    (samples, shares)
+}
+
+/// A closed polyline read by the share of its length.
+struct LoopByLength {
+    points: Vec<Point>,
+    /// The length walked to each point, from the first; the last entry is the whole loop.
+    walked: Vec<f64>,
+}
+
+impl LoopByLength {
+    fn new(points: &[Point]) -> LoopByLength {
+        let mut walked = vec![0.0];
+        for i in 0..points.len() {
+            let next = points[(i + 1) % points.len()];
+            walked.push(walked[i] + points[i].distance(next));
+        }
+        LoopByLength {
+            points: points.to_vec(),
+            walked,
+        }
+    }
+
+    /// The share (within `reach` of `share`, either way) where the loop turns most sharply, if
+    /// it turns there by [`CORNER_TURN_DEGREES`] or more; the turn at a point is measured over
+    /// a hundredth of the loop's length each side.
+    fn sharpest_turn_near(&self, share: f64, reach: f64) -> Option<f64> {
+        const STEPS: usize = 48;
+        let arm = 0.01;
+        let turn = |at: f64| {
+            let (before, here, after) = (self.at(at - arm), self.at(at), self.at(at + arm));
+            let (a, b) = (here - before, after - here);
+            a.cross(b).atan2(a.dot(b)).abs().to_degrees()
+        };
+        (0..=2 * STEPS)
+            .map(|k| share + reach * (k as f64 / STEPS as f64 - 1.0))
+            .map(|at| (at, turn(at)))
+            .filter(|(_, t)| *t >= CORNER_TURN_DEGREES)
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(at, _)| at)
+    }
+
+    /// The point at `share` of the length (any real number: the loop repeats).
+    fn at(&self, share: f64) -> Point {
+        let whole = *self.walked.last().unwrap_or(&0.0);
+        if self.points.is_empty() || whole <= 0.0 {
+            return self.points.first().copied().unwrap_or(Point::ZERO);
+        }
+        let target = share.rem_euclid(1.0) * whole;
+        let i = self
+            .walked
+            .partition_point(|w| *w <= target)
+            .saturating_sub(1)
+            .min(self.points.len() - 1);
+        let piece = self.walked[i + 1] - self.walked[i];
+        let t = if piece > 0.0 {
+            (target - self.walked[i]) / piece
+        } else {
+            0.0
+        };
+        self.points[i].lerp(self.points[(i + 1) % self.points.len()], t)
+    }
+}
+
+/// The bounding box of some points.
+fn bounds(points: &[Point]) -> Rect {
+    points.iter().fold(
+        Rect::new(
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ),
+        |r, p| Rect::new(r.x0.min(p.x), r.y0.min(p.y), r.x1.max(p.x), r.y1.max(p.y)),
+    )
+}
+
+/// Whether the closed polygon `points` holds `p` (even-odd rule).
+fn contains(points: &[Point], p: Point) -> bool {
+    let mut inside = false;
+    for i in 0..points.len() {
+        let (a, b) = (points[i], points[(i + 1) % points.len()]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rectangle(w: f64, h: f64) -> Panel {
+        Panel::polygon(vec![
+            Point::new(0.0, 0.0),
+            Point::new(w, 0.0),
+            Point::new(w, h),
+            Point::new(0.0, h),
+        ])
+    }
+
+    /// A trapezoid narrow at the top, as a dense polyline drawn clockwise from the top.
+    fn trapezoid() -> Vec<Point> {
+        let corners = [(4.0, 10.0), (6.0, 10.0), (9.0, 0.0), (1.0, 0.0)];
+        let mut out = Vec::new();
+        for i in 0..4 {
+            let (a, b) = (corners[i], corners[(i + 1) % 4]);
+            for k in 0..10 {
+                let t = k as f64 / 10.0;
+                out.push(Point::new(a.0 + (b.0 - a.0) * t, a.1 + (b.1 - a.1) * t));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn a_rectangle_sketched_as_a_trapezoid_becomes_one_and_keeps_its_size_and_edges() {
+        let panel = rectangle(40.0, 60.0);
+        let sketch = trapezoid();
+        let before = silhouette_iou(&panel, &sketch);
+        let fitted = fit_to_silhouette(&panel, &sketch).unwrap();
+        let after = silhouette_iou(&fitted, &sketch);
+        assert!(
+            before < 0.75 && after > 0.95,
+            "IoU {before:.3} -> {after:.3}"
+        );
+        assert_eq!(fitted.edges.len(), 4);
+        let r = fitted.bounding_box();
+        assert!((r.height() - 60.0).abs() < 0.5, "{r:?}");
+        assert!(fitted.edges.iter().all(|e| e.curve == Curve::Straight));
+    }
+
+    #[test]
+    fn a_rounded_sketch_bends_the_edges_and_a_crossed_one_is_refused() {
+        let panel = rectangle(30.0, 30.0);
+        let circle: Vec<Point> = (0..64)
+            .map(|k| {
+                let a = k as f64 / 64.0 * std::f64::consts::TAU;
+                Point::new(a.cos(), a.sin())
+            })
+            .collect();
+        let fitted = fit_to_silhouette(&panel, &circle).unwrap();
+        assert!(silhouette_iou(&fitted, &circle) > 0.95);
+        assert!(
+            fitted
+                .edges
+                .iter()
+                .all(|e| matches!(e.curve, Curve::Cubic { .. }))
+        );
+        let bow_tie =
+            [(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)].map(|(x, y)| Point::new(x, y));
+        assert!(fit_to_silhouette(&panel, &bow_tie).is_err());
+        assert_eq!(
+            fit_to_silhouette(&panel, &[Point::ZERO, Point::new(1.0, 0.0)]),
+            Err(SketchFitError::TooSmall)
+        );
+    }
+
+    #[test]
+    fn steps_walk_back_to_the_drawn_points() {
+        let steps = [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [-0.5, 0.0, 1.0]];
+        let points = silhouette_of_steps(&steps);
+        assert_eq!(points[1], Point::new(0.5, 0.5));
+        assert_eq!(points[2], Point::new(0.0, 0.5));
+    }
+}
