@@ -9,6 +9,7 @@ mod outline;
 mod pattern_predictor;
 mod reshaping;
 mod scan_cloud;
+mod sketching;
 mod stage;
 
 pub use garment_vote::garment_vote;
@@ -20,6 +21,7 @@ pub use pattern_predictor::{
 };
 pub use reshaping::apply_reshapes;
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
+pub use sketching::apply_sketches;
 pub use stage::{Stage, no_pause};
 
 /// The device the network runs on (flex on the CPU, wgpu/WebGPU on the GPU).

@@ -20,6 +20,7 @@ use crate::instruction_prompt::instruction_prompt;
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
 use crate::reshaping::apply_reshapes;
 use crate::scan_cloud::PRESENCE_VIEWS;
+use crate::sketching::apply_sketches;
 use crate::stage::{Stage, no_pause};
 
 /// Why a prediction could not be made.
@@ -58,6 +59,8 @@ pub struct PredictedPattern {
     pub truing: TruingReport,
     /// What each of the instruction's reshapes did (see [`apply_reshapes`]).
     pub reshaped: Vec<String>,
+    /// What each of the design's sketches did to its panel (one line each), or why not.
+    pub sketched: Vec<String>,
 }
 
 /// A scan encoded for editing, with the network's vote on which panels it has.
@@ -205,7 +208,8 @@ impl PatternPredictor {
     }
 
     /// The pattern of `scan` under a design's `instruction`: its slots as the prompt, then its
-    /// reshapes applied ([`apply_reshapes`]); `pause` as for [`Self::predict_paused`].
+    /// sketched panels drawn along their sketches ([`apply_sketches`]) and its reshapes applied
+    /// ([`apply_reshapes`]); `pause` as for [`Self::predict_paused`].
     pub async fn predict_instruction(
         &self,
         scan: &EncodedScan,
@@ -215,6 +219,7 @@ impl PatternPredictor {
         let mut predicted = self
             .predict_paused(scan, &instruction_prompt(instruction), pause)
             .await?;
+        predicted.sketched = apply_sketches(&mut predicted, instruction);
         predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);
         Ok(predicted)
     }
@@ -350,6 +355,7 @@ pub fn prediction_to_untrued_pattern(
         output: prediction,
         truing: TruingReport::default(),
         reshaped: Vec::new(),
+        sketched: Vec::new(),
     }
 }
 

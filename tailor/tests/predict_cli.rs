@@ -220,3 +220,87 @@ fn quantized_weights_are_about_half_the_file_and_still_predict_the_tee() {
         ]
     );
 }
+
+#[test]
+fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
+    // A front with a V neck, drawn as two strokes in cm (y up).
+    let sketch = [
+        vec![
+            [0.0, 0.0],
+            [56.0, 0.0],
+            [50.0, 45.0],
+            [44.0, 62.0],
+            [34.0, 62.0],
+        ],
+        vec![
+            [34.0, 62.0],
+            [28.0, 46.0],
+            [22.0, 62.0],
+            [12.0, 62.0],
+            [6.0, 45.0],
+        ],
+    ];
+    let strokes = scratch("v-neck.json");
+    std::fs::write(&strokes, serde_json::to_string(&sketch).unwrap()).unwrap();
+    let silhouette: Vec<kurbo::Point> = sketch
+        .concat()
+        .iter()
+        .map(|p| kurbo::Point::new(p[0], p[1]))
+        .collect();
+    let front_iou = |file: &Path| {
+        let text = std::fs::read_to_string(file).unwrap();
+        let pattern = pattern::Pattern::from_json(&text).unwrap();
+        let apart = pattern::stitch_mismatches(&pattern, pattern::seam_truing::TRUE_WITHIN_CM);
+        assert!(apart.is_empty(), "stitched edges match: {apart:?}");
+        pattern::sketch_fit::silhouette_iou(&pattern.panels["top_front"], &silhouette)
+    };
+    let (plain, sketched) = (scratch("plain.json"), scratch("sketched.json"));
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "-o",
+        plain.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let sketch_arg = format!("top_front={}", strokes.display());
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--sketch",
+        &sketch_arg,
+        "-o",
+        sketched.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("top_front drawn along its sketch"),
+        "{stderr}"
+    );
+    let (before, after) = (front_iou(&plain), front_iou(&sketched));
+    assert!(
+        after >= 0.85 && after > before + 0.05,
+        "the front's IoU with the sketch: {before:.3} unsketched, {after:.3} sketched"
+    );
+    let out = tailor(&["validate", sketched.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+
+    // A slot that does not exist is refused with the list of those that do.
+    let out = tailor(&[
+        "predict",
+        "public/samples/tee.glb",
+        "--sketch",
+        "front=x.json",
+        "-o",
+        sketched.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && stderr.contains("sleeve_lf"),
+        "{stderr}"
+    );
+}

@@ -409,7 +409,7 @@ e2e::in_both_modes!(
     cpu_each_broken_scan_gives_its_message
 );
 
-async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
+async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
     page.open_sample("tee", TEE_SLOTS.len()).await;
     page.click("#pattern-svg g[data-panel='top_back'] .sewing-line")
@@ -451,7 +451,20 @@ async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
     wait_for_value(page.client(), &is_sketched, Duration::from_secs(10)).await;
     assert_eq!(page.slots().await, TEE_SLOTS, "a sketched slot stays on");
     let sketched = page.outline("top_back").await.unwrap();
-    assert_ne!(sketched, before, "the sketch reshapes the back bodice");
+    // The back drawn as sketched: its outline on the sheet against the pad's corners (both with
+    // y down), each scaled to its bounding box.
+    let drawn: Vec<kurbo::Point> = [[0.2, 0.1], [0.8, 0.1], [0.9, 0.9], [0.1, 0.9]]
+        .map(|[x, y]| kurbo::Point::new(x, y))
+        .to_vec();
+    let iou = |d: &str| {
+        let path = kurbo::BezPath::from_svg(d).expect("the sewing line is an SVG path");
+        pattern::sketch_fit::shape_iou(&pattern::geometry::flatten_path(&path, 0.05), &drawn)
+    };
+    let (iou_before, iou_after) = (iou(&before), iou(&sketched));
+    assert!(
+        iou_after >= 0.9 && iou_after > iou_before + 0.05,
+        "the back follows the sketch: IoU {iou_before:.3} before, {iou_after:.3} after"
+    );
     assert_seams_trued(&page, 12, "the tee with a sketched back").await;
     page.click_and_repredict("#undo").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
@@ -467,9 +480,9 @@ async fn a_sketch_reshapes_its_panel_and_undo_takes_it_back(mode: ComputeMode) {
 }
 
 e2e::in_both_modes!(
-    a_sketch_reshapes_its_panel_and_undo_takes_it_back:
-    webgpu_a_sketch_prompts_its_slot,
-    cpu_a_sketch_prompts_its_slot
+    a_sketched_panel_follows_its_sketch_and_undo_takes_it_back:
+    webgpu_a_sketched_panel_follows_its_sketch,
+    cpu_a_sketched_panel_follows_its_sketch
 );
 
 #[tokio::test]

@@ -10,6 +10,7 @@ pub mod quantize;
 pub mod render;
 pub mod sample;
 pub mod shard;
+pub mod sketch_arg;
 pub mod train;
 pub mod validate;
 

@@ -1,4 +1,5 @@
-//! `tailor predict SCAN.glb [--prompt TEXT] -o PATTERN.json [--svg OUT.svg]`: a scan's pattern;
+//! `tailor predict SCAN.glb [--prompt TEXT] [--sketch SLOT=STROKES.json]... -o PATTERN.json
+//! [--svg OUT.svg]`: a scan's pattern;
 //! `tailor predict DIR|MANIFEST --out OUTDIR [--svg] [--shard I/N]`: a batch's
 //! (`predict_batch.rs`).
 //!
@@ -14,7 +15,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
-use design::{Instruction, interpret};
+use design::{Instruction, SlotState, interpret};
 use futures_executor::block_on;
 use pattern::export::svg::{SvgOptions, to_svg};
 use predict::{
@@ -24,6 +25,7 @@ use scan_import::{Axis, Direction, FrameChoice, ScanMesh, Unit, read_scan_as};
 
 use super::predict_batch::{Batch, is_batch, run_batch};
 use super::shard::Shard;
+use super::sketch_arg::SketchArg;
 use crate::predictor_weights::load_predictor;
 
 /// Arguments of `tailor predict`.
@@ -35,6 +37,11 @@ pub struct Args {
     /// A personalization prompt, such as "no sleeves" or "make it a dress".
     #[arg(long)]
     prompt: Option<String>,
+    /// A panel drawn: SLOT=STROKES.json, SLOT a class key (top_front, sleeve_lf, skirt_front,
+    /// …), the file a list of strokes, each a list of [x, y] points in cm in the panel's frame
+    /// (repeatable). The panel is drawn along the sketch and its seams trued.
+    #[arg(long = "sketch", value_parser = SketchArg::parse)]
+    sketches: Vec<SketchArg>,
     /// Where the predicted pattern (JSON) goes; for a batch, the output folder.
     #[arg(short = 'o', long = "out")]
     out: PathBuf,
@@ -82,6 +89,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
     } else {
         OutlineSource::Learned
     };
+    if !args.sketches.is_empty() && is_batch(&args.scan) {
+        bail!("--sketch draws a panel of one scan: give one .glb or .gltf");
+    }
     if is_batch(&args.scan) {
         let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
         return run_batch(
@@ -111,8 +121,19 @@ pub fn run(args: Args) -> Result<ExitCode> {
     for note in &mesh.notes {
         eprintln!("note: {note}");
     }
+    let sketches = args
+        .sketches
+        .iter()
+        .map(|s| Ok((s.slot, s.read_steps()?)))
+        .collect::<Result<Vec<_>>>()?;
     let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
-    let result = predict_mesh(&predictor, &mesh, args.seed, args.prompt.as_deref())?;
+    let result = predict_mesh(
+        &predictor,
+        &mesh,
+        args.seed,
+        args.prompt.as_deref(),
+        &sketches,
+    )?;
     if !result.not_understood.is_empty() {
         eprintln!("not understood: {}", result.not_understood.join(", "));
     }
@@ -120,6 +141,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
         eprintln!("understood: {understood}");
     }
     let predicted = &result.predicted;
+    for line in &predicted.sketched {
+        eprintln!("sketched: {line}");
+    }
     for line in &predicted.reshaped {
         eprintln!("reshaped: {line}");
     }
@@ -156,18 +180,37 @@ pub struct ScanPrediction {
     pub not_understood: Vec<String>,
 }
 
-/// The pattern of a read scan: the network's vote, then, given a prompt, the instruction it
-/// makes of that first result decoded from the cached encoding.
+/// The pattern of a read scan: the network's vote, then, given a prompt or sketches (slot and
+/// stroke steps), the instruction they make of that first result decoded from the cached
+/// encoding.
 pub fn predict_mesh(
     predictor: &PatternPredictor,
     mesh: &ScanMesh,
     seed: u64,
     prompt: Option<&str>,
+    sketches: &[(usize, Vec<[f32; 3]>)],
 ) -> Result<ScanPrediction> {
     let (scan, predicted) = block_on(predictor.predict_cloud(&scan_cloud(mesh, seed), no_pause))?;
+    let mut active = vec![false; model::SLOT_COUNT];
+    for (_, slot) in &predicted.panel_slots {
+        active[*slot] = true;
+    }
+    let sketched = |instruction: Instruction| {
+        sketches.iter().fold(instruction, |i, (slot, steps)| {
+            i.with_slot(*slot, SlotState::Sketch(steps.clone()))
+        })
+    };
     let Some(text) = prompt else {
+        if sketches.is_empty() {
+            return Ok(ScanPrediction {
+                predicted,
+                understood: None,
+                not_understood: Vec::new(),
+            });
+        }
+        let instruction = sketched(Instruction::from_active(&active));
         return Ok(ScanPrediction {
-            predicted,
+            predicted: block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?,
             understood: None,
             not_understood: Vec::new(),
         });
@@ -182,11 +225,7 @@ pub fn predict_mesh(
             "the prompt {text:?} names no garment or panel this network knows, and no length or width of one{unknown}"
         );
     }
-    let mut active = vec![false; model::SLOT_COUNT];
-    for (_, slot) in &predicted.panel_slots {
-        active[*slot] = true;
-    }
-    let instruction = understood.apply(&Instruction::from_active(&active));
+    let instruction = sketched(understood.apply(&Instruction::from_active(&active)));
     Ok(ScanPrediction {
         predicted: block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?,
         understood: Some(understood.describe()),

@@ -305,7 +305,7 @@ fn predict_one(
         let bytes = fs::read(path).with_context(|| format!("reading {}", path.display()))?;
         let mesh = read_scan_as(&bytes, batch.choice)?;
         row.frame = mesh.frame.describe();
-        let result = predict_mesh(predictor, &mesh, batch.seed, batch.prompt)?;
+        let result = predict_mesh(predictor, &mesh, batch.seed, batch.prompt, &[])?;
         let predicted = &result.predicted;
         let slot_names: Vec<&str> = predicted
             .panel_slots
