@@ -99,6 +99,19 @@ pub fn polygon_signed_area(points: &[Point]) -> f64 {
         / 2.0
 }
 
+/// Whether the closed polygon `points` holds `p` (even-odd rule).
+pub fn polygon_contains(points: &[Point], p: Point) -> bool {
+    let n = points.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (points[i], points[(i + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
 /// Whether two non-neighbouring sides of a closed polygon cross each other.
 pub fn polygon_self_intersects(points: &[Point]) -> bool {
     let n = points.len();

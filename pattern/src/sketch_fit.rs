@@ -12,7 +12,7 @@
 use kurbo::{CubicBez, ParamCurve, Point, Rect, Vec2};
 
 use crate::curve::{Curve, absolute_to_relative};
-use crate::geometry::{polygon_self_intersects, polygon_signed_area};
+use crate::geometry::{polygon_contains, polygon_self_intersects, polygon_signed_area};
 use crate::panel::Panel;
 
 /// Points to which both loops are resampled for the turn and the corners' places.
@@ -82,22 +82,20 @@ pub fn fit_to_silhouette(panel: &Panel, silhouette: &[Point]) -> Result<Panel, S
     // 2. Both loops by arc length, from the panel's first corner; the silhouette turned to fit.
     let (panel_samples, corner_shares) = panel_loop_by_length(panel);
     let sketch_loop = LoopByLength::new(&sketch);
+    let misfit = |shift: f64| -> f64 {
+        panel_samples
+            .iter()
+            .enumerate()
+            .map(|(k, p)| {
+                p.distance_squared(sketch_loop.at(k as f64 / LOOP_SAMPLES as f64 + shift))
+            })
+            .sum()
+    };
     let shift = (0..LOOP_SAMPLES)
         .map(|s| s as f64 / LOOP_SAMPLES as f64)
-        .min_by(|a, b| {
-            let cost = |shift: f64| -> f64 {
-                panel_samples
-                    .iter()
-                    .enumerate()
-                    .map(|(k, p)| {
-                        let share = k as f64 / LOOP_SAMPLES as f64 + shift;
-                        p.distance_squared(sketch_loop.at(share))
-                    })
-                    .sum()
-            };
-            cost(*a).total_cmp(&cost(*b))
-        })
-        .unwrap_or(0.0);
+        .map(|shift| (shift, misfit(shift)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map_or(0.0, |(shift, _)| shift);
     // 3. Each corner at its share of the turned silhouette, or at the sharpest turn of the
     // silhouette near there (where the drawer put a corner).
     let edge_count = panel.edges.len();
@@ -160,7 +158,7 @@ pub fn shape_iou(outline: &[Point], silhouette: &[Point]) -> f64 {
                 (col as f64 + 0.5) / IOU_GRID as f64,
                 (row as f64 + 0.5) / IOU_GRID as f64,
             );
-            let (in_a, in_b) = (contains(&a, p), contains(&b, p));
+            let (in_a, in_b) = (polygon_contains(&a, p), polygon_contains(&b, p));
             both += usize::from(in_a && in_b);
             either += usize::from(in_a || in_b);
         }
@@ -304,27 +302,10 @@ impl LoopByLength {
 
 /// The bounding box of some points.
 fn bounds(points: &[Point]) -> Rect {
-    points.iter().fold(
-        Rect::new(
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
-        ),
-        |r, p| Rect::new(r.x0.min(p.x), r.y0.min(p.y), r.x1.max(p.x), r.y1.max(p.y)),
-    )
-}
-
-/// Whether the closed polygon `points` holds `p` (even-odd rule).
-fn contains(points: &[Point], p: Point) -> bool {
-    let mut inside = false;
-    for i in 0..points.len() {
-        let (a, b) = (points[i], points[(i + 1) % points.len()]);
-        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
-            inside = !inside;
-        }
-    }
-    inside
+    let first = points.first().copied().unwrap_or(Point::ZERO);
+    points
+        .iter()
+        .fold(Rect::from_points(first, first), |r, p| r.union_pt(*p))
 }
 
 #[cfg(test)]

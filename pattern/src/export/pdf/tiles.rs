@@ -5,6 +5,7 @@ use kurbo::{Point, Rect, Size};
 
 use super::content::text_bounds;
 use crate::export::drawing::{Drawing, PieceDrawing, Shape};
+use crate::geometry::polygon_contains;
 
 /// One printer page's share of the sheet.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -136,7 +137,7 @@ pub fn polygon_meets_rect(polygon: &[Point], rect: Rect) -> bool {
         return false;
     }
     (0..n).any(|i| segment_meets_rect(polygon[i], polygon[(i + 1) % n], rect))
-        || contains(polygon, rect.center())
+        || polygon_contains(polygon, rect.center())
 }
 
 fn overlaps(a: Rect, b: Rect) -> bool {
@@ -167,19 +168,6 @@ fn segment_meets_rect(a: Point, b: Point, rect: Rect) -> bool {
         }
     }
     t0 <= t1
-}
-
-/// Even-odd point-in-polygon test.
-fn contains(polygon: &[Point], p: Point) -> bool {
-    let n = polygon.len();
-    let mut inside = false;
-    for i in 0..n {
-        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
-        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
-            inside = !inside;
-        }
-    }
-    inside
 }
 
 #[cfg(test)]
