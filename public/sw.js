@@ -1,7 +1,8 @@
 // PersonalTailor's service worker: precaches the app and its weights so that it works offline,
-// and keeps each sample once it has been opened. The build (web/build/write-service-worker.sh)
-// fills in VERSION and PRECACHE from the files Trunk produced, hashed names included (samples
-// left out); a new build changes VERSION and so installs afresh.
+// and keeps each sample once it has been opened, and the WebGPU module once the network worker
+// fetched it (only visits with a hardware WebGPU adapter do). The build
+// (web/build/write-service-worker.sh) fills in VERSION and PRECACHE from the files Trunk produced, hashed names included (samples and
+// the WebGPU module left out); a new build changes VERSION and so installs afresh.
 const VERSION = "unbuilt";
 const PRECACHE = [];
 const CACHE_PREFIX = "personaltailor-";
@@ -54,7 +55,8 @@ async function pageFromNetwork(request) {
 }
 
 // Assets have content-hashed names or belong to this version: the cache is always right for them.
-// What is not cached yet (a sample opened for the first time) is kept once fetched.
+// What is not cached yet (a sample opened for the first time, the WebGPU module) is kept once
+// fetched.
 async function assetFromCache(request) {
   const cache = await caches.open(CACHE);
   const cached = await cache.match(request, { ignoreSearch: true });
@@ -62,7 +64,8 @@ async function assetFromCache(request) {
     return cached;
   }
   const response = await fetch(request);
-  if (response.ok && new URL(request.url).pathname.includes("/samples/")) {
+  const path = new URL(request.url).pathname;
+  if (response.ok && (path.includes("/samples/") || path.includes("/web_gpu"))) {
     await cache.put(request, response.clone());
   }
   return response;

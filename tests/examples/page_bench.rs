@@ -7,8 +7,9 @@
 //! `pt:edit` and their steps), from the file chosen to the pattern drawn; a `longtask`
 //! observer records every main-thread block of 50 ms or more. Natively, on one thread, the same
 //! file goes through the same steps with the same weights. First-load bytes are the gzipped
-//! sizes of what a first visit fetches: the page's own requests, the service worker's precache
-//! and one sample.
+//! sizes of what a first visit on the CPU path fetches: the page's own requests, the service
+//! worker's precache and one sample (the WebGPU module, which only a visit with a hardware
+//! adapter fetches, is given apart).
 //!
 //! `cargo run -p e2e --example page_bench [ROUNDS]` after `trunk build` (the README's test
 //! command builds both); `PT_DIST` points it at another build.
@@ -404,6 +405,13 @@ async fn bench() {
         }
     }
     println!("  {} files, {first_load} B gzipped in all", files.len());
+    let webgpu_module: usize = ["web_gpu.js", "web_gpu_bg.wasm"]
+        .iter()
+        .map(|file| gzipped(&std::fs::read(dist.join(file)).unwrap()))
+        .sum();
+    println!(
+        "  the WebGPU module, fetched too where a WebGPU path is worth trying: {webgpu_module} B gzipped"
+    );
 
     let prediction = median(&cpu.later.totals);
     let edit = median(&cpu.edits.totals);

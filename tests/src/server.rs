@@ -12,6 +12,8 @@ use std::time::Duration;
 pub struct StaticServer {
     stopping: Arc<AtomicBool>,
     connections: Arc<Mutex<Vec<TcpStream>>>,
+    /// The path of every request answered, in order.
+    requests: Arc<Mutex<Vec<String>>>,
     thread: Option<JoinHandle<()>>,
     port: u16,
 }
@@ -28,6 +30,8 @@ impl StaticServer {
         let stop = Arc::clone(&stopping);
         let connections = Arc::new(Mutex::new(Vec::new()));
         let open = Arc::clone(&connections);
+        let requests = Arc::new(Mutex::new(Vec::new()));
+        let log = Arc::clone(&requests);
         let root = root.to_path_buf();
         let thread = std::thread::spawn(move || {
             while !stop.load(Ordering::Relaxed) {
@@ -36,8 +40,8 @@ impl StaticServer {
                         if let Ok(handle) = stream.try_clone() {
                             open.lock().expect("connection list").push(handle);
                         }
-                        let root = root.clone();
-                        std::thread::spawn(move || serve_connection(&root, stream));
+                        let (root, log) = (root.clone(), Arc::clone(&log));
+                        std::thread::spawn(move || serve_connection(&root, stream, &log));
                     }
                     Err(_) => std::thread::sleep(Duration::from_millis(5)),
                 }
@@ -46,6 +50,7 @@ impl StaticServer {
         Self {
             stopping,
             connections,
+            requests,
             thread: Some(thread),
             port,
         }
@@ -54,6 +59,11 @@ impl StaticServer {
     /// The app's address, e.g. `http://127.0.0.1:41234/`.
     pub fn url(&self) -> String {
         format!("http://127.0.0.1:{}/", self.port)
+    }
+
+    /// The paths (query left out) of the requests answered so far, in order.
+    pub fn requested(&self) -> Vec<String> {
+        self.requests.lock().expect("request log").clone()
     }
 
     /// The port it listens on.
@@ -80,7 +90,7 @@ impl Drop for StaticServer {
 }
 
 /// Answers the requests of one connection (HTTP/1.1 keep-alive included) until it closes.
-fn serve_connection(root: &Path, stream: TcpStream) {
+fn serve_connection(root: &Path, stream: TcpStream, log: &Mutex<Vec<String>>) {
     let _ = stream.set_nonblocking(false);
     let _ = stream.set_read_timeout(Some(Duration::from_secs(5)));
     let mut reader = BufReader::new(match stream.try_clone() {
@@ -98,6 +108,10 @@ fn serve_connection(root: &Path, stream: TcpStream) {
             header.clear();
         }
         let path = request_line.split_whitespace().nth(1).unwrap_or("/");
+        let without_query = path.split(['?', '#']).next().unwrap_or("/");
+        log.lock()
+            .expect("request log")
+            .push(without_query.to_string());
         if writer.write_all(&respond(root, path)).is_err() {
             break;
         }

@@ -14,8 +14,12 @@ fn assert_correct_result(checksum: Option<f64>) {
     );
 }
 
+/// The WebGPU module's wasm, which only a page that tries its WebGPU path downloads.
+const WEBGPU_MODULE: &str = "/web_gpu_bg.wasm";
+
 /// Opens the app in `mode` (at its address with `query`) and checks the backend it reports,
-/// that its status line says `label`, and its self-test result.
+/// that its status line says `label`, its self-test result, and that the WebGPU module was
+/// downloaded if and only if the page computes on WebGPU.
 async fn assert_page_computes_on(mode: ComputeMode, query: &str, backend: &str, label: &str) {
     let server = StaticServer::start(&dist_dir());
     let browser = Browser::launch(mode).await;
@@ -30,6 +34,12 @@ async fn assert_page_computes_on(mode: ComputeMode, query: &str, backend: &str, 
     assert_eq!(status.backend, backend, "{}", status.text);
     assert!(status.text.contains(label), "{}", status.text);
     assert_correct_result(status.checksum);
+    let requested = server.requested();
+    assert_eq!(
+        requested.iter().any(|path| path == WEBGPU_MODULE),
+        backend == "webgpu",
+        "requests: {requested:?}"
+    );
     browser.close().await;
 }
 
@@ -69,6 +79,41 @@ async fn after_one_visit_the_app_loads_with_the_server_stopped() {
     assert_eq!(heading(&browser.client).await, "PersonalTailor");
     let status = wait_for_compute_status(&browser.client).await;
     assert_eq!(status.state, "ready", "{}", status.text);
+    assert_correct_result(status.checksum);
+    browser.close().await;
+}
+
+#[tokio::test]
+async fn offline_before_the_webgpu_module_was_ever_fetched_the_page_computes_on_the_cpu_and_says_why()
+ {
+    let mut server = StaticServer::start(&dist_dir());
+    let browser = Browser::launch(ComputeMode::WebGpu).await;
+    browser
+        .client
+        .goto(&format!("{}?compute=cpu", server.url()))
+        .await
+        .unwrap();
+    wait_for_compute_status(&browser.client).await;
+    wait_for_service_worker(&browser.client).await;
+    assert!(!server.requested().iter().any(|p| p == WEBGPU_MODULE));
+
+    server.stop();
+    let webgpu = ComputeMode::WebGpu.query();
+    browser
+        .client
+        .goto(&format!("{}{webgpu}", server.url()))
+        .await
+        .unwrap();
+    let status = wait_for_compute_status(&browser.client).await;
+    assert_eq!(status.state, "ready", "{}", status.text);
+    assert_eq!(status.backend, "cpu", "{}", status.text);
+    assert!(
+        status
+            .text
+            .contains("the WebGPU module could not be loaded"),
+        "{}",
+        status.text
+    );
     assert_correct_result(status.checksum);
     browser.close().await;
 }

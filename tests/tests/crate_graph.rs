@@ -1,6 +1,6 @@
 //! The workspace's crate graph, read from `cargo metadata`: dependencies point one way, the
 //! page reaches the network only through `predict`, training stays out of `model` and of the
-//! browser build, and the README's layout table names every crate.
+//! browser build (both its modules), and the README's layout table names every crate.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
@@ -119,6 +119,12 @@ fn dependencies_point_one_way_and_the_page_reaches_the_network_through_predict()
     assert!(
         !reachable(&members, "web").contains("training"),
         "the browser build carries training code"
+    );
+    let web_gpu = &members["web_gpu"];
+    assert_eq!(
+        web_gpu.uses,
+        BTreeSet::from(["web".to_string()]),
+        "the WebGPU module is the web crate with one more feature, nothing else"
     );
     let below_model = reachable(&members, "model");
     for crate_above in ["training", "predict", "design", "drape", "web", "tailor"] {

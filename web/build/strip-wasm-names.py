@@ -57,8 +57,10 @@ def main():
         digest = base64.b64encode(hashlib.sha384(after).digest()).decode()
         link = re.compile(r'(<link rel="preload" href="/' + re.escape(wasm.name) + r'"[^>]*integrity=")sha384-[^"]+')
         html, count = link.subn(lambda m: m.group(1) + "sha384-" + digest, html)
-        if count != 1:
-            sys.exit(f"strip-wasm-names: no preload link with an integrity for {wasm.name}")
+        # The WebGPU module (web_gpu) is fetched by the network worker, not preloaded by the page.
+        expected = 0 if wasm.name.startswith("web_gpu") else 1
+        if count != expected:
+            sys.exit(f"strip-wasm-names: {count} preload links with an integrity for {wasm.name}")
         print(f"{wasm.name}: {len(before)} B, {len(after)} B without its name section")
     index.write_text(html)
 

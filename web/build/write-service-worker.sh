@@ -5,8 +5,9 @@ set -euo pipefail
 cd "${TRUNK_STAGING_DIR:?must run as a Trunk hook}"
 mapfile -t files < <(find . -type f ! -name sw.js -printf '%P\n' | LC_ALL=C sort)
 version=$(sha256sum "${files[@]}" | sha256sum | cut -c1-16)
-# The samples are cached when first opened, not on the first visit (they are 2 MB in all).
-mapfile -t precached < <(printf '%s\n' "${files[@]}" | grep -v '^samples/')
+# The samples are cached when first opened, not on the first visit (they are 2 MB in all), and so
+# is the WebGPU module (web_gpu*, 3.5 MB gzipped), which only a hardware adapter's visit fetches.
+mapfile -t precached < <(printf '%s\n' "${files[@]}" | grep -v -e '^samples/' -e '^web_gpu')
 list=$(printf '"%s",' "${precached[@]}")
 sed -i \
   -e "s|^const VERSION = .*;|const VERSION = \"${version}\";|" \

@@ -1,5 +1,6 @@
-//! The network's own thread: a dedicated worker running this same wasm module
-//! (`public/network-worker.js` loads it and calls [`network_worker_main`]). It chooses and tests
+//! The network's own thread: a dedicated worker running the page's own wasm module, or the WebGPU
+//! module where the page chose it (`public/network-worker.js` loads it and calls
+//! [`network_worker_main`]). It chooses and tests
 //! the compute device, loads the weights, reads and samples scans and runs the network, so that
 //! the page's thread only draws. It keeps the open scan's cloud and encoding, so that an edit
 //! runs the decoder only; after the GPU device is lost it encodes the cloud again on the CPU.
@@ -17,7 +18,7 @@ use crate::browser::sleep_ms;
 use crate::gpu_loss::{destroy_gpu_devices, on_gpu_device_lost};
 use crate::prediction::{Network, forget_network, network, network_loaded};
 use crate::progress::Step;
-use crate::startup::{Startup, after_gpu_loss, start_compute};
+use crate::startup::{Startup, after_gpu_loss, on_cpu, start_compute};
 use crate::stopwatch::Stopwatch;
 use crate::worker_protocol::{
     FromWorker, ToWorker, WirePattern, envelope, open_envelope, points_to_bytes,
@@ -42,16 +43,20 @@ struct WorkerState {
     generation: u64,
     /// The open scan.
     open: Option<OpenScan>,
+    /// Why this worker runs the page's CPU-only module in place of the WebGPU one it was given.
+    fell_back: Option<String>,
 }
 
 thread_local! {
     static STATE: RefCell<WorkerState> = RefCell::new(WorkerState::default());
 }
 
-/// The worker's entry point: listens to the page and says it is loaded.
+/// The worker's entry point: listens to the page and says it is loaded. `fell_back` says why the
+/// bootstrap loaded the page's CPU-only module in place of the WebGPU one, when it did.
 #[wasm_bindgen]
-pub fn network_worker_main() {
+pub fn network_worker_main(fell_back: Option<String>) {
     console_error_panic_hook::set_once();
+    STATE.with(|s| s.borrow_mut().fell_back = fell_back);
     on_gpu_device_lost(|reason| spawn_local(async move { gpu_lost(&reason).await }));
     let scope: web_sys::DedicatedWorkerGlobalScope = js_sys::global().unchecked_into();
     let on_message =
@@ -78,8 +83,15 @@ fn post(message: &FromWorker, bytes: Option<&[u8]>) {
 
 async fn handle(message: ToWorker, bytes: Vec<u8>) {
     match message {
-        ToWorker::Start { requested } => {
-            let startup = start_compute(requested).await;
+        ToWorker::Start {
+            requested,
+            cpu_because,
+        } => {
+            let fell_back = STATE.with(|s| s.borrow().fell_back.clone());
+            let startup = match cpu_because.or(fell_back) {
+                Some(why) => on_cpu(why).await,
+                None => start_compute(requested).await,
+            };
             post(&FromWorker::Status(startup.status()), None);
             STATE.with(|s| s.borrow_mut().startup = Some(startup));
         }

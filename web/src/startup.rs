@@ -1,6 +1,9 @@
 //! Start-up: choose the compute device by speed, not by presence, and prove it with the self-test.
 //!
-//! A GPU must pass the self-test first. A software WebGPU adapter (SwiftShader, what a machine
+//! The page's own wasm module computes on the CPU only; the WebGPU path lives in a second module
+//! (the `web_gpu` crate, about two thirds of the code), which the network worker loads only where
+//! a WebGPU path is worth trying ([`choose_module`]), so that a first visit downloads it only
+//! there. A GPU must pass the self-test first. A software WebGPU adapter (SwiftShader, what a machine
 //! without GPU drivers offers) is never preferred to the CPU. Otherwise both paths run the same
 //! network-sized step ([`run_speed_probe`]) and the faster one is taken. The page's address can
 //! ask for one path: `?compute=cpu` or `?compute=webgpu`. The status line says why it chose.
@@ -136,6 +139,50 @@ impl fmt::Display for Startup {
     }
 }
 
+/// Which build of the app the network worker runs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum WorkerModule {
+    /// The page's own module, which computes on the CPU only, chosen for `why`.
+    Cpu {
+        /// Why the CPU, for the status line.
+        why: String,
+    },
+    /// The WebGPU module, which chooses between its GPU and its CPU path ([`start_compute`]).
+    Gpu,
+}
+
+/// The module the network worker should run: the WebGPU one only where the browser offers a
+/// hardware adapter, or the address asks for WebGPU.
+pub async fn choose_module(requested: Option<Requested>) -> WorkerModule {
+    if requested == Some(Requested::Cpu) {
+        return WorkerModule::Cpu {
+            why: ASKED_FOR_CPU.into(),
+        };
+    }
+    match webgpu_adapter_info().await {
+        None => WorkerModule::Cpu {
+            why: no_usable_adapter("navigator.gpu gives none"),
+        },
+        Some(info) if info.software && requested != Some(Requested::WebGpu) => WorkerModule::Cpu {
+            why: software_only(&info.description),
+        },
+        Some(_) => WorkerModule::Gpu,
+    }
+}
+
+/// Why the CPU when the address asks for it.
+const ASKED_FOR_CPU: &str = "the address asks for it (?compute=cpu)";
+
+/// Why the CPU when no WebGPU adapter can be used, for `reason`.
+fn no_usable_adapter(reason: &str) -> String {
+    format!("this browser offers no usable WebGPU adapter ({reason})")
+}
+
+/// Why the CPU when the only adapter, `adapter`, draws in software.
+fn software_only(adapter: &str) -> String {
+    format!("the only WebGPU adapter, {adapter}, is a software renderer, slower than the CPU path")
+}
+
 /// The path the page's own address asks for.
 pub fn requested_by_address() -> Option<Requested> {
     let search = web_sys::window()?.location().search().ok()?;
@@ -146,17 +193,13 @@ pub fn requested_by_address() -> Option<Requested> {
 /// self-test.
 pub async fn start_compute(requested: Option<Requested>) -> Startup {
     if requested == Some(Requested::Cpu) {
-        return on_cpu("the address asks for it (?compute=cpu)".into()).await;
+        return on_cpu(ASKED_FOR_CPU.into()).await;
     }
     let mut chosen = select_device().await;
     let adapter = match &mut chosen.backend {
         ComputeBackend::Gpu { adapter } => adapter,
         ComputeBackend::Cpu { reason } => {
-            let why = format!(
-                "this browser offers no usable WebGPU adapter ({})",
-                reason.as_deref().unwrap_or("none")
-            );
-            return on_cpu(why).await;
+            return on_cpu(no_usable_adapter(reason.as_deref().unwrap_or("none"))).await;
         }
     };
     let info = webgpu_adapter_info().await;
@@ -177,10 +220,7 @@ pub async fn start_compute(requested: Option<Requested>) -> Startup {
         return gpu("the address asks for it (?compute=webgpu)".into());
     }
     if info.is_some_and(|info| info.software) {
-        return on_cpu(format!(
-            "the only WebGPU adapter, {adapter}, is a software renderer, slower than the CPU path"
-        ))
-        .await;
+        return on_cpu(software_only(&adapter)).await;
     }
     match (
         time_probe(&chosen.device).await,
@@ -210,7 +250,7 @@ pub async fn after_gpu_loss(reason: &str) -> Startup {
 }
 
 /// The CPU, chosen for `why`, once it passes the self-test.
-async fn on_cpu(why: String) -> Startup {
+pub async fn on_cpu(why: String) -> Startup {
     let device = ComputeDevice::cpu(Some(why.clone()));
     match test_device(&device.device).await {
         Ok(report) => Startup::Ready {
@@ -252,15 +292,18 @@ mod tests {
 
     #[wasm_bindgen_test]
     async fn start_up_prefers_the_cpu_to_a_software_adapter_and_says_so() {
-        let startup = start_compute(None).await;
+        // web/webdriver.json starts Chromium with --enable-unsafe-webgpu (SwiftShader).
+        let WorkerModule::Cpu { why } = choose_module(None).await else {
+            panic!("the WebGPU module was chosen for a software adapter");
+        };
+        assert!(why.contains("software renderer"), "{why}");
+        let startup = on_cpu(why).await;
         let Startup::Ready { report, .. } = &startup else {
             panic!("start-up failed: {startup}");
         };
         assert!((report.checksum - reference_checksum()).abs() < 1e-3);
         assert_eq!(startup.state_name(), "ready");
-        // web/webdriver.json starts Chromium with --enable-unsafe-webgpu (SwiftShader).
         assert_eq!(startup.backend_name(), "cpu", "{startup}");
-        assert!(startup.why().contains("software renderer"), "{startup}");
         assert!(startup.to_string().contains("Why: the only WebGPU adapter"));
         let status = startup.status();
         assert_eq!(
@@ -268,6 +311,30 @@ mod tests {
             ("ready", "cpu")
         );
         assert_eq!(status.checksum, startup.checksum_text());
+    }
+
+    #[wasm_bindgen_test]
+    async fn the_address_decides_the_module_when_it_names_a_path() {
+        assert_eq!(
+            choose_module(Some(Requested::WebGpu)).await,
+            WorkerModule::Gpu
+        );
+        assert_eq!(
+            choose_module(Some(Requested::Cpu)).await,
+            WorkerModule::Cpu {
+                why: ASKED_FOR_CPU.into()
+            }
+        );
+    }
+
+    #[wasm_bindgen_test]
+    async fn the_cpu_module_says_it_has_no_gpu_path_when_asked_for_one() {
+        let startup = start_compute(Some(Requested::WebGpu)).await;
+        assert_eq!(startup.backend_name(), "cpu", "{startup}");
+        assert!(
+            startup.why().contains("built without GPU support"),
+            "{startup}"
+        );
     }
 
     #[wasm_bindgen_test]

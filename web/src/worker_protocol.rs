@@ -22,6 +22,9 @@ pub enum ToWorker {
     Start {
         /// The path the address asks for, if any.
         requested: Option<Requested>,
+        /// Why the page gave the worker its CPU-only module, when it did
+        /// ([`crate::startup::choose_module`]): the worker then tests the CPU alone.
+        cpu_because: Option<String>,
     },
     /// Open the scan file in `bytes` and predict its pattern; it becomes the open scan.
     Open {
