@@ -50,10 +50,48 @@ pub fn sample_surface(cloth: &Cloth, n: usize, seed: u64) -> PointCloud {
     cloud
 }
 
+/// The symmetric Chamfer distance between two clouds (in their unit, cm here): the mean over
+/// `a`'s points of the distance to the nearest point of `b`, and the same from `b` to `a`,
+/// averaged. `None` when either cloud is empty.
+pub fn symmetric_chamfer(a: &[Vec3], b: &[Vec3]) -> Option<f64> {
+    if a.is_empty() || b.is_empty() {
+        return None;
+    }
+    // Brute force: the clouds compared here have a few thousand points.
+    let mean_nearest = |from: &[Vec3], to: &[Vec3]| {
+        let sum: f64 = from
+            .iter()
+            .map(|p| {
+                to.iter()
+                    .map(|q| (*p - *q).length_squared())
+                    .fold(f32::INFINITY, f32::min)
+                    .sqrt() as f64
+            })
+            .sum();
+        sum / from.len() as f64
+    };
+    Some(0.5 * (mean_nearest(a, b) + mean_nearest(b, a)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::solver::tests::sheet;
+
+    #[test]
+    fn the_chamfer_distance_averages_both_ways_nearest_distances() {
+        let a = [Vec3::new(0.0, 0.0, 0.0), Vec3::new(4.0, 0.0, 0.0)];
+        // From a: 1 (to (0,1,0)) and 3 (to (4,3,0)), mean 2. From b: 1, 3 and, for (0,2,0), 2:
+        // mean 2. Symmetric: 2.
+        let b = [
+            Vec3::new(0.0, 1.0, 0.0),
+            Vec3::new(4.0, 3.0, 0.0),
+            Vec3::new(0.0, 2.0, 0.0),
+        ];
+        assert!((symmetric_chamfer(&a, &b).unwrap() - 2.0).abs() < 1e-6);
+        assert_eq!(symmetric_chamfer(&a, &a), Some(0.0));
+        assert_eq!(symmetric_chamfer(&a, &[]), None);
+    }
 
     #[test]
     fn samples_are_area_weighted_labelled_and_deterministic() {

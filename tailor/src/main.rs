@@ -42,6 +42,9 @@ enum Command {
     Predict(commands::predict::Args),
     /// Join the outputs of `datagen --shard` or batch `predict --shard` runs.
     Merge(commands::merge::Args),
+    /// Drape back the predictions of a folder of garment meshes made elsewhere: per file the
+    /// frame assumed, the panel kinds, the Chamfer distance and a picture.
+    Wild(commands::wild::Args),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => commands::eval::run(args),
         Command::Predict(args) => commands::predict::run(args),
         Command::Merge(args) => commands::merge::run(args),
+        Command::Wild(args) => commands::wild::run(args),
     };
     match result {
         Ok(code) => code,

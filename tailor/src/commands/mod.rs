@@ -13,6 +13,7 @@ pub mod shard;
 pub mod sketch_arg;
 pub mod train;
 pub mod validate;
+pub mod wild;
 
 use std::path::Path;
 

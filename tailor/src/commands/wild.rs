@@ -1,0 +1,265 @@
+//! `tailor wild DIR --out OUTDIR [--weights W.bpk]`: the drape-back check on a folder of garment
+//! meshes made elsewhere, for which no true pattern exists.
+//!
+//! Each .glb/.gltf file (in name order) is read in the frame the reader assumes, its pattern
+//! predicted as the page predicts it (no instruction, the views' vote), and that pattern sewn
+//! and draped on the T-pose body that fits it. Its figure is the symmetric Chamfer distance (cm)
+//! between the scan's cloud and the draped prediction's, the two clouds' centroids put together
+//! (the draped garment sits on our body, the scan wherever its file put it). Written to OUTDIR:
+//! `wild.csv` (file, frame, panel kinds, Chamfer distance, whether the drape passed its checks,
+//! error) and, per file, `NAME.png`: the scan (grey, front and side) beside the draped
+//! prediction on the body (front and side). A file that cannot be read, predicted or draped gets
+//! its row with the reason, and the others go on.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use drape::body::{BodyPose, body_for};
+use drape::cloth::Cloth;
+use drape::cloud::{sample_surface, symmetric_chamfer};
+use drape::drape::{DrapeParams, drape};
+use drape::render::render_views;
+use drape::{TriMesh, Vec3};
+use predict::{SAMPLING_SEED, scan_cloud};
+use scan_import::{FrameChoice, ScanMesh, read_scan_as};
+
+use super::predict::predict_mesh;
+use crate::predictor_weights::load_predictor;
+
+/// Points of each cloud that the Chamfer distance compares.
+const CHAMFER_POINTS: usize = 2048;
+
+/// Pixels a side of each view in the pictures.
+const VIEW_PIXELS: u32 = 300;
+
+/// The views drawn of the scan and of the drape: front and side (degrees of yaw).
+const VIEWS: [f32; 2] = [0.0, 90.0];
+
+/// Arguments of `tailor wild`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The folder of garment meshes (.glb, or .gltf with embedded buffers).
+    dir: PathBuf,
+    /// Where `wild.csv` and the pictures go.
+    #[arg(short = 'o', long = "out")]
+    out: PathBuf,
+    /// Other trained weights; the committed weights, built into `tailor`, by default.
+    #[arg(long)]
+    weights: Option<PathBuf>,
+}
+
+/// What the check found for one file.
+struct WildRow {
+    file: String,
+    frame: String,
+    kinds: String,
+    chamfer_cm: Option<f64>,
+    drape_passed: Option<bool>,
+    error: String,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let files = mesh_files(&args.dir)?;
+    if files.is_empty() {
+        bail!("{} holds no .glb or .gltf file", args.dir.display());
+    }
+    let predictor = load_predictor(args.weights.as_deref())?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+    let mut csv = String::from("file,frame,panel_kinds,chamfer_cm,drape_passed,error\n");
+    let mut chamfers = Vec::new();
+    for file in &files {
+        let row = check_file(&predictor, file, &args.out);
+        println!(
+            "{}: {}; {}; {}{}",
+            row.file,
+            row.frame,
+            row.kinds,
+            row.chamfer_cm
+                .map_or("no Chamfer distance".into(), |c| format!(
+                    "Chamfer {c:.2} cm"
+                )),
+            if row.error.is_empty() {
+                String::new()
+            } else {
+                format!("; {}", row.error)
+            }
+        );
+        chamfers.extend(row.chamfer_cm);
+        let field = |text: &str| format!("\"{}\"", text.replace('"', "\"\""));
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{}",
+            field(&row.file),
+            field(&row.frame),
+            field(&row.kinds),
+            row.chamfer_cm.map_or(String::new(), |c| format!("{c:.3}")),
+            row.drape_passed.map_or(String::new(), |p| p.to_string()),
+            field(&row.error)
+        );
+    }
+    let csv_path = args.out.join("wild.csv");
+    std::fs::write(&csv_path, csv).with_context(|| format!("writing {}", csv_path.display()))?;
+    chamfers.sort_by(f64::total_cmp);
+    match chamfers.get(chamfers.len() / 2) {
+        Some(median) => println!(
+            "{} of {} files draped back; median Chamfer distance {median:.2} cm",
+            chamfers.len(),
+            files.len()
+        ),
+        None => println!("none of the {} files could be draped back", files.len()),
+    }
+    Ok(if chamfers.len() == files.len() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}
+
+/// The .glb and .gltf files directly in `dir`, by name.
+fn mesh_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("reading the folder {}", dir.display()))?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|path| {
+            path.extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("glb") || e.eq_ignore_ascii_case("gltf"))
+        })
+        .collect();
+    files.sort();
+    Ok(files)
+}
+
+/// Reads, predicts and drapes back one file; a failure fills the row's error.
+fn check_file(predictor: &predict::PatternPredictor, file: &Path, out: &Path) -> WildRow {
+    let name = file
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let mut row = WildRow {
+        file: name.clone(),
+        frame: String::new(),
+        kinds: String::new(),
+        chamfer_cm: None,
+        drape_passed: None,
+        error: String::new(),
+    };
+    if let Err(error) = drape_back(predictor, file, out, &mut row) {
+        row.error = format!("{error:#}");
+    }
+    row
+}
+
+/// The steps for one file, filling `row` as they go.
+fn drape_back(
+    predictor: &predict::PatternPredictor,
+    file: &Path,
+    out: &Path,
+    row: &mut WildRow,
+) -> Result<()> {
+    let bytes = std::fs::read(file).with_context(|| format!("reading {}", file.display()))?;
+    let mesh = read_scan_as(&bytes, &FrameChoice::default())?;
+    row.frame = mesh.frame.describe();
+    let predicted = predict_mesh(predictor, &mesh, SAMPLING_SEED, None, &[])?.predicted;
+    row.kinds = panel_kinds(predicted.panel_slots.iter().map(|(name, _)| name.as_str()));
+    let pattern = &predicted.pattern;
+    let body = body_for(pattern, BodyPose::TPose);
+    let draped = drape(pattern, body, &DrapeParams::default()).context("sewing the prediction")?;
+    row.drape_passed = Some(draped.accepted());
+    let scan: Vec<Vec3> = scan_cloud(&mesh, SAMPLING_SEED)
+        .iter()
+        .step_by((predict::SCAN_POINTS / CHAMFER_POINTS).max(1))
+        .map(|p| Vec3::new(p[0], p[1], p[2]))
+        .collect();
+    let drape_cloud = sample_surface(&draped.cloth, CHAMFER_POINTS, SAMPLING_SEED).points;
+    let offset = centroid(&drape_cloud) - centroid(&scan);
+    let moved: Vec<Vec3> = scan.iter().map(|p| *p + offset).collect();
+    row.chamfer_cm = symmetric_chamfer(&moved, &drape_cloud);
+    let picture = side_by_side(&mesh, &body.mesh, &draped.cloth);
+    let stem = file
+        .file_stem()
+        .map_or_else(|| "scan".into(), |s| s.to_string_lossy().into_owned());
+    let png = out.join(format!("{stem}.png"));
+    picture
+        .save(&png)
+        .with_context(|| format!("writing {}", png.display()))?;
+    Ok(())
+}
+
+/// The kinds of the panels named `names` (`top`, `sleeve`, `skirt`, …: a class key's first
+/// word), each once, in order of appearance, joined by spaces; "no panels" for none.
+fn panel_kinds<'a>(names: impl Iterator<Item = &'a str>) -> String {
+    let mut kinds: Vec<&str> = Vec::new();
+    for name in names {
+        let kind = name.split('_').next().unwrap_or(name);
+        if !kinds.contains(&kind) {
+            kinds.push(kind);
+        }
+    }
+    if kinds.is_empty() {
+        "no panels".into()
+    } else {
+        kinds.join(" ")
+    }
+}
+
+/// The mean of `points` (the origin for none).
+fn centroid(points: &[Vec3]) -> Vec3 {
+    let sum = points.iter().fold(Vec3::new(0.0, 0.0, 0.0), |s, p| s + *p);
+    sum * (1.0 / points.len().max(1) as f32)
+}
+
+/// The scan (front and side, in one grey) beside the draped prediction on the body.
+fn side_by_side(scan: &ScanMesh, body: &TriMesh, draped: &Cloth) -> image::RgbImage {
+    let positions: Vec<Vec3> = scan
+        .positions
+        .iter()
+        .map(|p| Vec3::new(p[0], p[1], p[2]))
+        .collect();
+    let scan_cloth = Cloth {
+        labels: vec![9; positions.len()],
+        mesh: TriMesh {
+            positions,
+            triangles: scan.triangles.clone(),
+        },
+        panel_names: vec!["scan".into()],
+        stitches: Vec::new(),
+    };
+    let nothing = TriMesh {
+        positions: Vec::new(),
+        triangles: Vec::new(),
+    };
+    let left = render_views(&nothing, &scan_cloth, &VIEWS, VIEW_PIXELS);
+    let right = render_views(body, draped, &VIEWS, VIEW_PIXELS);
+    let mut picture = image::RgbImage::new(left.width() + right.width(), VIEW_PIXELS);
+    image::imageops::replace(&mut picture, &left, 0, 0);
+    image::imageops::replace(&mut picture, &right, i64::from(left.width()), 0);
+    picture
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panel_kinds_are_named_once_in_order() {
+        let names = [
+            "top_front",
+            "top_back",
+            "sleeve_lf",
+            "sleeve_rf",
+            "skirt_front",
+        ];
+        assert_eq!(panel_kinds(names.into_iter()), "top sleeve skirt");
+        assert_eq!(panel_kinds(std::iter::empty()), "no panels");
+    }
+
+    #[test]
+    fn the_centroid_is_the_mean_point() {
+        let points = [Vec3::new(0.0, 0.0, 0.0), Vec3::new(2.0, 4.0, -6.0)];
+        assert_eq!(centroid(&points), Vec3::new(1.0, 2.0, -3.0));
+    }
+}

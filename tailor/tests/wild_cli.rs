@@ -1,0 +1,60 @@
+//! `tailor wild DIR --out OUTDIR`: the drape-back check on a folder holding the tee sample (made
+//! by our simulator), a tee made elsewhere (tests/fixtures/wild) and a broken file.
+
+mod common;
+
+use std::fs;
+use std::path::Path;
+
+use common::{csv_fields, scratch, tailor};
+
+#[test]
+fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_its_error() {
+    let input = scratch("wild", "meshes");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    fs::copy(root.join("public/samples/tee.glb"), input.join("tee.glb")).unwrap();
+    let elsewhere = "gpg_tee_maya_units.glb";
+    fs::copy(
+        root.join("tests/fixtures/wild").join(elsewhere),
+        input.join(elsewhere),
+    )
+    .unwrap();
+    fs::write(input.join("broken.glb"), b"not a glTF file at all").unwrap();
+    let out = scratch("wild", "out");
+
+    let run = tailor(&[
+        "wild",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert_eq!(run.status.code(), Some(1), "one file failed: {stdout}");
+    assert!(stdout.contains("2 of 3 files draped back"), "{stdout}");
+
+    let csv = fs::read_to_string(out.join("wild.csv")).unwrap();
+    let rows: Vec<Vec<String>> = csv.lines().skip(1).map(csv_fields).collect();
+    let files: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    assert_eq!(files, ["broken.glb", elsewhere, "tee.glb"]);
+    let chamfer = |row: &[String]| row[3].parse::<f64>().unwrap();
+
+    let broken = &rows[0];
+    assert!(broken[3].is_empty() && !broken[5].is_empty(), "{broken:?}");
+
+    let (wild, own) = (&rows[1], &rows[2]);
+    assert!(wild[1].starts_with("read as centimetres, Y up"), "{wild:?}");
+    for row in [wild, own] {
+        assert_eq!(row[2], "top sleeve", "{row:?}");
+        assert!(row[5].is_empty(), "{row:?}");
+        let stem = row[0].trim_end_matches(".glb");
+        let picture = image::open(out.join(format!("{stem}.png"))).unwrap();
+        assert_eq!((picture.width(), picture.height()), (4 * 300, 300));
+    }
+    // Our own tee drapes back onto its scan within a few centimetres; the tee made elsewhere,
+    // whose predicted panels sit badly, much further.
+    assert!(chamfer(own) > 0.0 && chamfer(own) < 3.0, "{own:?}");
+    assert!(
+        chamfer(wild) > 2.0 * chamfer(own),
+        "{wild:?} against {own:?}"
+    );
+}
