@@ -1,13 +1,14 @@
-//! `tailor wild DIR --out OUTDIR [--weights W.bpk]`: the drape-back check on a folder of garment
+//! `tailor wild DIR|MANIFEST --out OUTDIR [--weights W.bpk]`: the drape-back check on garment
 //! meshes made elsewhere, for which no true pattern exists.
 //!
-//! Each .glb/.gltf file (in name order) is read in the frame the reader assumes, its pattern
+//! The meshes are found as a batch `tailor predict` finds its scans (every .glb/.gltf under DIR,
+//! or the paths a manifest lists, in path order). Each is read in the frame the reader assumes, its pattern
 //! predicted as the page predicts it (no instruction, the views' vote), and that pattern sewn
 //! and draped on the T-pose body that fits it. Its figure is the symmetric Chamfer distance (cm)
 //! between the scan's cloud and the draped prediction's, the two clouds' centroids put together
 //! (the draped garment sits on our body, the scan wherever its file put it). Written to OUTDIR:
 //! `wild.csv` (file, frame, panel kinds, Chamfer distance, whether the drape passed its checks,
-//! error) and, per file, `NAME.png`: the scan (grey, front and side) beside the draped
+//! error) and, per file, `NAME.png` (named as the batch names its patterns): the scan (grey, front and side) beside the draped
 //! prediction on the body (front and side). A file that cannot be read, predicted or draped gets
 //! its row with the reason, and the others go on.
 
@@ -15,7 +16,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use drape::body::{BodyPose, body_for};
 use drape::cloth::Cloth;
 use drape::cloud::{sample_surface, symmetric_chamfer};
@@ -26,6 +27,7 @@ use predict::{SAMPLING_SEED, scan_cloud};
 use scan_import::{FrameChoice, ScanMesh, read_scan_as};
 
 use super::predict::predict_mesh;
+use super::predict_batch::{batch_scans, csv_field};
 use crate::predictor_weights::load_predictor;
 
 /// Points of each cloud that the Chamfer distance compares.
@@ -40,7 +42,8 @@ const VIEWS: [f32; 2] = [0.0, 90.0];
 /// Arguments of `tailor wild`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The folder of garment meshes (.glb, or .gltf with embedded buffers).
+    /// The folder of garment meshes (.glb, or .gltf with embedded buffers), or a manifest
+    /// listing them one a line.
     dir: PathBuf,
     /// Where `wild.csv` and the pictures go.
     #[arg(short = 'o', long = "out")]
@@ -62,17 +65,14 @@ struct WildRow {
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let files = mesh_files(&args.dir)?;
-    if files.is_empty() {
-        bail!("{} holds no .glb or .gltf file", args.dir.display());
-    }
+    let files = batch_scans(&args.dir)?;
     let predictor = load_predictor(args.weights.as_deref())?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let mut csv = String::from("file,frame,panel_kinds,chamfer_cm,drape_passed,error\n");
     let mut chamfers = Vec::new();
-    for file in &files {
-        let row = check_file(&predictor, file, &args.out);
+    for (file, name) in &files {
+        let row = check_file(&predictor, file, &args.out.join(format!("{name}.png")));
         println!(
             "{}: {}; {}; {}{}",
             row.file,
@@ -89,16 +89,15 @@ pub fn run(args: Args) -> Result<ExitCode> {
             }
         );
         chamfers.extend(row.chamfer_cm);
-        let field = |text: &str| format!("\"{}\"", text.replace('"', "\"\""));
         let _ = writeln!(
             csv,
             "{},{},{},{},{},{}",
-            field(&row.file),
-            field(&row.frame),
-            field(&row.kinds),
+            csv_field(&row.file),
+            csv_field(&row.frame),
+            csv_field(&row.kinds),
             row.chamfer_cm.map_or(String::new(), |c| format!("{c:.3}")),
             row.drape_passed.map_or(String::new(), |p| p.to_string()),
-            field(&row.error)
+            csv_field(&row.error)
         );
     }
     let csv_path = args.out.join("wild.csv");
@@ -119,35 +118,21 @@ pub fn run(args: Args) -> Result<ExitCode> {
     })
 }
 
-/// The .glb and .gltf files directly in `dir`, by name.
-fn mesh_files(dir: &Path) -> Result<Vec<PathBuf>> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-        .with_context(|| format!("reading the folder {}", dir.display()))?
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| {
-            path.extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| e.eq_ignore_ascii_case("glb") || e.eq_ignore_ascii_case("gltf"))
-        })
-        .collect();
-    files.sort();
-    Ok(files)
-}
-
-/// Reads, predicts and drapes back one file; a failure fills the row's error.
-fn check_file(predictor: &predict::PatternPredictor, file: &Path, out: &Path) -> WildRow {
+/// Reads, predicts and drapes back one file, its picture going to `png`; a failure fills the
+/// row's error.
+fn check_file(predictor: &predict::PatternPredictor, file: &Path, png: &Path) -> WildRow {
     let name = file
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     let mut row = WildRow {
-        file: name.clone(),
+        file: name,
         frame: String::new(),
         kinds: String::new(),
         chamfer_cm: None,
         drape_passed: None,
         error: String::new(),
     };
-    if let Err(error) = drape_back(predictor, file, out, &mut row) {
+    if let Err(error) = drape_back(predictor, file, png, &mut row) {
         row.error = format!("{error:#}");
     }
     row
@@ -157,7 +142,7 @@ fn check_file(predictor: &predict::PatternPredictor, file: &Path, out: &Path) ->
 fn drape_back(
     predictor: &predict::PatternPredictor,
     file: &Path,
-    out: &Path,
+    png: &Path,
     row: &mut WildRow,
 ) -> Result<()> {
     let bytes = std::fs::read(file).with_context(|| format!("reading {}", file.display()))?;
@@ -178,13 +163,8 @@ fn drape_back(
     let offset = centroid(&drape_cloud) - centroid(&scan);
     let moved: Vec<Vec3> = scan.iter().map(|p| *p + offset).collect();
     row.chamfer_cm = symmetric_chamfer(&moved, &drape_cloud);
-    let picture = side_by_side(&mesh, &body.mesh, &draped.cloth);
-    let stem = file
-        .file_stem()
-        .map_or_else(|| "scan".into(), |s| s.to_string_lossy().into_owned());
-    let png = out.join(format!("{stem}.png"));
-    picture
-        .save(&png)
+    side_by_side(&mesh, &body.mesh, &draped.cloth)
+        .save(png)
         .with_context(|| format!("writing {}", png.display()))?;
     Ok(())
 }
