@@ -45,6 +45,17 @@ impl Panel {
             .map(|e| self.vertices[e.start()])
             .collect()
     }
+
+    /// A `width` × `height` rectangle, counter-clockwise from the origin (for the tests).
+    #[cfg(test)]
+    pub(crate) fn rectangle(width: f64, height: f64) -> Panel {
+        Panel::polygon(vec![
+            Point::new(0.0, 0.0),
+            Point::new(width, 0.0),
+            Point::new(width, height),
+            Point::new(0.0, height),
+        ])
+    }
 }
 
 #[cfg(test)]

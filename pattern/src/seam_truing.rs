@@ -667,21 +667,13 @@ mod tests {
     use crate::stitch_lengths::stitch_mismatches;
     use crate::templates::{GARMENT_TYPES, template};
 
-    /// A `width` × `height` rectangle, counter-clockwise from the bottom left corner.
-    fn rectangle(width: f64, height: f64) -> Panel {
-        Panel::polygon(vec![
-            Point::new(0.0, 0.0),
-            Point::new(width, 0.0),
-            Point::new(width, height),
-            Point::new(0.0, height),
-        ])
-    }
-
     /// Two rectangles sewn side to side: a's right side (edge 1) to b's left side (edge 3).
     fn two_rectangles(a_height: f64, b_height: f64) -> Pattern {
         let mut p = Pattern::default();
-        p.panels.insert("a".into(), rectangle(10.0, a_height));
-        p.panels.insert("b".into(), rectangle(10.0, b_height));
+        p.panels
+            .insert("a".into(), Panel::rectangle(10.0, a_height));
+        p.panels
+            .insert("b".into(), Panel::rectangle(10.0, b_height));
         p.stitches.push(Stitch::new(
             StitchSide::new("a", 1),
             StitchSide::new("b", 3),
@@ -821,7 +813,7 @@ mod tests {
     #[test]
     fn a_ten_cm_edge_gathered_from_thirty_cm_stays_gathered_and_the_rest_is_trued() {
         let mut p = two_rectangles(20.0, 24.0);
-        p.panels.insert("c".into(), rectangle(30.0, 5.0));
+        p.panels.insert("c".into(), Panel::rectangle(30.0, 5.0));
         p.stitches.push(Stitch::new(
             StitchSide::new("a", 2),
             StitchSide::new("c", 0),
@@ -832,7 +824,7 @@ mod tests {
         assert!((a - b).abs() <= SOLVE_TOLERANCE_CM, "{a} {b}");
         assert_eq!(
             p.panels["c"],
-            rectangle(30.0, 5.0),
+            Panel::rectangle(30.0, 5.0),
             "c is in no trued stitch"
         );
         assert!(report.worst_after_cm <= SOLVE_TOLERANCE_CM, "{report:?}");
@@ -846,7 +838,7 @@ mod tests {
     #[test]
     fn a_stitch_whose_truing_would_cross_an_outline_is_left_and_the_others_trued() {
         let mut p = two_rectangles(20.0, 22.0);
-        p.panels.insert("tall".into(), rectangle(10.0, 15.0));
+        p.panels.insert("tall".into(), Panel::rectangle(10.0, 15.0));
         // A notch whose inner corner sits 3 mm above the bottom edge: lengthening the notch's
         // side (10.9 cm, sewn to 15 cm) pulls the corner through the bottom.
         let notched = Panel::polygon(vec![

@@ -312,15 +312,6 @@ fn bounds(points: &[Point]) -> Rect {
 mod tests {
     use super::*;
 
-    fn rectangle(w: f64, h: f64) -> Panel {
-        Panel::polygon(vec![
-            Point::new(0.0, 0.0),
-            Point::new(w, 0.0),
-            Point::new(w, h),
-            Point::new(0.0, h),
-        ])
-    }
-
     /// A trapezoid narrow at the top, as a dense polyline drawn clockwise from the top.
     fn trapezoid() -> Vec<Point> {
         let corners = [(4.0, 10.0), (6.0, 10.0), (9.0, 0.0), (1.0, 0.0)];
@@ -337,7 +328,7 @@ mod tests {
 
     #[test]
     fn a_rectangle_sketched_as_a_trapezoid_becomes_one_and_keeps_its_size_and_edges() {
-        let panel = rectangle(40.0, 60.0);
+        let panel = Panel::rectangle(40.0, 60.0);
         let sketch = trapezoid();
         let before = silhouette_iou(&panel, &sketch);
         let fitted = fit_to_silhouette(&panel, &sketch).unwrap();
@@ -354,7 +345,7 @@ mod tests {
 
     #[test]
     fn a_rounded_sketch_bends_the_edges_and_a_crossed_one_is_refused() {
-        let panel = rectangle(30.0, 30.0);
+        let panel = Panel::rectangle(30.0, 30.0);
         let circle: Vec<Point> = (0..64)
             .map(|k| {
                 let a = k as f64 / 64.0 * std::f64::consts::TAU;

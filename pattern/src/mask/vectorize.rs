@@ -141,18 +141,9 @@ mod tests {
         p
     }
 
-    fn rectangle(w: f64, h: f64) -> Panel {
-        Panel::polygon(vec![
-            Point::new(0.0, 0.0),
-            Point::new(w, 0.0),
-            Point::new(w, h),
-            Point::new(0.0, h),
-        ])
-    }
-
     #[test]
     fn a_rectangle_comes_back_straight_from_its_lower_left_corner() {
-        let p = rectangle(50.0, 30.0);
+        let p = Panel::rectangle(50.0, 30.0);
         let back = vectorize(&rasterize(&p)).unwrap();
         assert_eq!(back.edges.len(), 4);
         assert!(back.edges.iter().all(|e| e.curve == Curve::Straight));
@@ -164,7 +155,7 @@ mod tests {
 
     #[test]
     fn collinear_vertices_are_kept() {
-        let mut p = rectangle(60.0, 30.0);
+        let mut p = Panel::rectangle(60.0, 30.0);
         p = Panel::polygon(vec![
             p.vertices[0],
             Point::new(25.0, 0.0),
@@ -180,7 +171,7 @@ mod tests {
 
     #[test]
     fn curved_edges_come_back_curved_and_in_place() {
-        let mut p = rectangle(60.0, 40.0);
+        let mut p = Panel::rectangle(60.0, 40.0);
         p.edges[2].curve = Curve::Quadratic {
             control: Point::new(0.3, 0.25),
         };
@@ -229,7 +220,7 @@ mod tests {
     fn empty_masks_and_missing_corners_are_errors() {
         let mut m = Mask::empty(CANONICAL_FRAME);
         assert_eq!(vectorize(&m), Err(VectorizeError::Empty(0)));
-        m.fill = rasterize(&rectangle(30.0, 30.0)).fill;
+        m.fill = rasterize(&Panel::rectangle(30.0, 30.0)).fill;
         assert_eq!(vectorize(&m), Err(VectorizeError::TooFewCorners(0)));
     }
 
