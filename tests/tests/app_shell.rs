@@ -17,10 +17,9 @@ fn assert_correct_result(checksum: Option<f64>) {
 /// The WebGPU module's wasm, which only a page that tries its WebGPU path downloads.
 const WEBGPU_MODULE: &str = "/web_gpu_bg.wasm";
 
-/// Opens the app in `mode` (at its address with `query`) and checks the backend it reports,
-/// that its status line says `label`, its self-test result, and that the WebGPU module was
-/// downloaded if and only if the page computes on WebGPU.
-async fn assert_page_computes_on(mode: ComputeMode, query: &str, backend: &str, label: &str) {
+/// Serves the built app and opens it in a browser launched in `mode`, at its address with
+/// `query`.
+async fn open_app(mode: ComputeMode, query: &str) -> (StaticServer, Browser) {
     let server = StaticServer::start(&dist_dir());
     let browser = Browser::launch(mode).await;
     browser
@@ -28,6 +27,14 @@ async fn assert_page_computes_on(mode: ComputeMode, query: &str, backend: &str, 
         .goto(&format!("{}{query}", server.url()))
         .await
         .unwrap();
+    (server, browser)
+}
+
+/// Opens the app in `mode` (at its address with `query`) and checks the backend it reports,
+/// that its status line says `label`, its self-test result, and that the WebGPU module was
+/// downloaded if and only if the page computes on WebGPU.
+async fn assert_page_computes_on(mode: ComputeMode, query: &str, backend: &str, label: &str) {
+    let (server, browser) = open_app(mode, query).await;
     let status = wait_for_compute_status(&browser.client).await;
     println!("page says: {}", status.text);
     assert_eq!(status.state, "ready", "{}", status.text);
@@ -64,9 +71,7 @@ async fn without_webgpu_the_page_falls_back_to_the_cpu() {
 
 #[tokio::test]
 async fn after_one_visit_the_app_loads_with_the_server_stopped() {
-    let mut server = StaticServer::start(&dist_dir());
-    let browser = Browser::launch(ComputeMode::Cpu).await;
-    browser.client.goto(&server.url()).await.unwrap();
+    let (mut server, browser) = open_app(ComputeMode::Cpu, "").await;
     wait_for_compute_status(&browser.client).await;
     wait_for_service_worker(&browser.client).await;
 
@@ -86,13 +91,7 @@ async fn after_one_visit_the_app_loads_with_the_server_stopped() {
 #[tokio::test]
 async fn offline_before_the_webgpu_module_was_ever_fetched_the_page_computes_on_the_cpu_and_says_why()
  {
-    let mut server = StaticServer::start(&dist_dir());
-    let browser = Browser::launch(ComputeMode::WebGpu).await;
-    browser
-        .client
-        .goto(&format!("{}?compute=cpu", server.url()))
-        .await
-        .unwrap();
+    let (mut server, browser) = open_app(ComputeMode::WebGpu, "?compute=cpu").await;
     wait_for_compute_status(&browser.client).await;
     wait_for_service_worker(&browser.client).await;
     assert!(!server.requested().iter().any(|p| p == WEBGPU_MODULE));
