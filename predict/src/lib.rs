@@ -3,6 +3,7 @@
 //! its predicted rotation and translation, with the predicted stitches between their edges.
 //! [`PatternPredictor`] is the inference API the command line and the web app share.
 
+mod decode_memo;
 mod garment_vote;
 mod instruction_prompt;
 mod outline;
@@ -12,6 +13,7 @@ mod scan_cloud;
 mod sketching;
 mod stage;
 
+pub use decode_memo::{DECODE_MEMO_CAPACITY, DecodeMemo};
 pub use garment_vote::garment_vote;
 pub use instruction_prompt::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};

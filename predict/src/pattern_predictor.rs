@@ -15,6 +15,7 @@ use pattern::classes::{CLASS_SLOTS, mirror_slot_pairs};
 use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide, TruingReport, true_seams};
 use serde_json::json;
 
+use crate::decode_memo::DecodeMemo;
 use crate::garment_vote::garment_vote;
 use crate::instruction_prompt::instruction_prompt;
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
@@ -216,9 +217,35 @@ impl PatternPredictor {
         instruction: &Instruction,
         pause: impl AsyncFn(Stage),
     ) -> Result<PredictedPattern, PredictError> {
-        let mut predicted = self
-            .predict_paused(scan, &instruction_prompt(instruction), pause)
-            .await?;
+        self.predict_instruction_remembered(scan, instruction, &DecodeMemo::new(), pause)
+            .await
+    }
+
+    /// [`Self::predict_instruction`], reading the decoder's output from `memo` when the
+    /// instruction's prompt was decoded before for this scan ([`Stage::Recalled`] in place of
+    /// [`Stage::Decoded`]), and remembering it there otherwise. `memo` must be this scan's.
+    pub async fn predict_instruction_remembered(
+        &self,
+        scan: &EncodedScan,
+        instruction: &Instruction,
+        memo: &DecodeMemo,
+        pause: impl AsyncFn(Stage),
+    ) -> Result<PredictedPattern, PredictError> {
+        let prompt = instruction_prompt(instruction);
+        let prediction = match memo.recall(&prompt) {
+            Some(remembered) => {
+                pause(Stage::Recalled).await;
+                remembered
+            }
+            None => {
+                let decoded = self.inner.decode(scan, &prompt).await?;
+                memo.remember(&prompt, &decoded);
+                pause(Stage::Decoded).await;
+                decoded
+            }
+        };
+        let mut predicted = prediction_to_pattern(prediction, &prompt, self.source);
+        pause(Stage::Assembled).await;
         predicted.sketched = apply_sketches(&mut predicted, instruction);
         predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);
         Ok(predicted)

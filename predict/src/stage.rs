@@ -13,6 +13,8 @@ pub enum Stage {
     },
     /// The decoder's outputs (masks, outlines, placements, stitches) read back.
     Decoded,
+    /// The decoder's outputs for a prompt already decoded, read from the scan's memo instead.
+    Recalled,
     /// The panels' outlines fitted, placed in 3D and their stitches assigned: the pattern exists.
     Assembled,
 }
@@ -22,6 +24,7 @@ impl fmt::Display for Stage {
         match self {
             Stage::Encoded { view } => write!(f, "encode view {view}"),
             Stage::Decoded => f.write_str("decode"),
+            Stage::Recalled => f.write_str("decoder output recalled"),
             Stage::Assembled => f.write_str("outlines and stitches"),
         }
     }
@@ -38,6 +41,7 @@ mod tests {
     fn stages_name_themselves_for_a_timing_table() {
         assert_eq!(Stage::Encoded { view: 2 }.to_string(), "encode view 2");
         assert_eq!(Stage::Decoded.to_string(), "decode");
+        assert_eq!(Stage::Recalled.to_string(), "decoder output recalled");
         assert_eq!(Stage::Assembled.to_string(), "outlines and stitches");
     }
 }

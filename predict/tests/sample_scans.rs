@@ -9,8 +9,8 @@ use model::Device;
 use pattern::Pattern;
 use pattern::seam_truing::TRUE_WITHIN_CM;
 use pattern::validation::{Severity, validate};
+use predict::{DecodeMemo, SAMPLING_SEED, Stage, no_pause, scan_cloud};
 use predict::{PatternPredictor, PredictedPattern, instruction_prompt};
-use predict::{SAMPLING_SEED, no_pause, scan_cloud};
 use scan_import::read_scan;
 
 fn public() -> PathBuf {
@@ -370,4 +370,46 @@ fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems()
         .collect();
     assert_eq!(widened.len(), 4);
     assert!(widened.iter().all(|w| *w >= 1.15), "{widened:?}");
+}
+
+#[test]
+fn an_edit_back_to_a_decoded_prompt_recalls_the_decoder_output_and_gives_the_same_pattern() {
+    let predictor = predictor();
+    let (scan, first) =
+        block_on(predictor.predict_cloud(&cloud_of("tee", SAMPLING_SEED), no_pause)).unwrap();
+    let mut active = vec![false; model::SLOT_COUNT];
+    for slot in slots(&first) {
+        active[slot] = true;
+    }
+    let plain = Instruction::from_active(&active);
+    // A reshape hands the decoder the same prompt as the plain instruction.
+    let longer = interpret("sleeves 10 cm longer").apply(&plain);
+    let memo = DecodeMemo::new();
+    let stages = std::cell::RefCell::new(Vec::new());
+    let record = async |stage: Stage| stages.borrow_mut().push(stage);
+    let decoded =
+        block_on(predictor.predict_instruction_remembered(&scan, &plain, &memo, record)).unwrap();
+    let recalled =
+        block_on(predictor.predict_instruction_remembered(&scan, &longer, &memo, record)).unwrap();
+    assert_eq!(
+        stages.take(),
+        [
+            Stage::Decoded,
+            Stage::Assembled,
+            Stage::Recalled,
+            Stage::Assembled
+        ]
+    );
+    assert_eq!(memo.len(), 1);
+    assert_eq!(
+        decoded.pattern,
+        block_on(predictor.predict_instruction(&scan, &plain, no_pause))
+            .unwrap()
+            .pattern
+    );
+    let fresh = block_on(predictor.predict_instruction(&scan, &longer, no_pause)).unwrap();
+    assert_eq!(recalled.pattern, fresh.pattern);
+    assert_eq!(recalled.reshaped, fresh.reshaped);
+    let sleeve = |p: &PredictedPattern| sleeve_length(&p.pattern.panels["sleeve_lf"]);
+    assert!((sleeve(&recalled) - sleeve(&decoded) - 10.0).abs() < 1.0);
 }
