@@ -2,7 +2,9 @@
 //!
 //! In headless Chromium on each compute path (WebGPU is SwiftShader here), the tee sample is
 //! chosen in the file picker `ROUNDS` times (the first also loads the weights), and after each
-//! prediction one sleeve is switched off and on again (two decoder-only edits). The page times
+//! prediction one sleeve is switched off and on again (two decoder-only edits), then both edits
+//! are undone and redone (prompts already decoded: the worker recalls the decoder's output,
+//! timed apart, since native has no such step to compare). The page times
 //! its own steps on the performance timeline (`web/src/stopwatch.rs`: `pt:prediction`,
 //! `pt:edit` and their steps), from the file chosen to the pattern drawn; a `longtask`
 //! observer records every main-thread block of 50 ms or more. Natively, on one thread, the same
@@ -195,6 +197,9 @@ struct PageRun {
     first: Task,
     later: Table,
     edits: Table,
+    /// Undo and redo after the edits: back to prompts already decoded, so the worker recalls
+    /// the decoder's output instead of running the network.
+    recalled: Table,
     fetched: Vec<String>,
     status: String,
 }
@@ -209,6 +214,7 @@ async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
         .to_string();
     watch_long_tasks(&page).await;
     let (mut first, mut later, mut edits) = (None, Table::default(), Table::default());
+    let mut recalled = Table::default();
     for _ in 0..rounds {
         page.watch_scan_status().await;
         page.upload(scan).await;
@@ -223,6 +229,11 @@ async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
             page.click(&format!("#slot-toggle-{EDITED_SLOT}")).await;
             page.wait_for_panel_count(count).await;
             edits.add(&take_task(&page, "edit").await);
+        }
+        for (button, count) in [("#undo", TEE_PANELS - 1), ("#redo", TEE_PANELS)] {
+            page.click(button).await;
+            page.wait_for_panel_count(count).await;
+            recalled.add(&take_task(&page, "edit").await);
         }
     }
     if mode == ComputeMode::Cpu {
@@ -246,6 +257,7 @@ async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
         first: first.expect("at least one round"),
         later,
         edits,
+        recalled,
         fetched,
         status,
     }
@@ -375,11 +387,14 @@ async fn bench() {
         }
         run.later.print("later predictions");
         run.edits.print("edits (one sleeve off or on)");
+        run.recalled
+            .print("undo and redo of those edits (decoder output recalled, not a target)");
         println!(
             "  longest main-thread block: {:.0} ms",
             run.later
                 .longest_block
                 .max(run.edits.longest_block)
+                .max(run.recalled.longest_block)
                 .max(run.first.longest_block)
         );
         if mode == ComputeMode::Cpu {

@@ -9,7 +9,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use design::Instruction;
-use predict::{EncodedScan, PredictedPattern, SAMPLING_SEED, scan_cloud};
+use predict::{DecodeMemo, EncodedScan, PredictedPattern, SAMPLING_SEED, scan_cloud};
 use scan_import::FrameChoice;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::spawn_local;
@@ -30,8 +30,18 @@ struct OpenScan {
     id: u64,
     /// Its sampled cloud (cm).
     cloud: Rc<Vec<[f32; 3]>>,
-    /// Its encoding, and the device generation it was made on.
-    encoded: Option<(u64, Rc<EncodedScan>)>,
+    /// Its encoding, the device generation it was made on, and the decoder's outputs for it.
+    encoded: Option<Encoding>,
+}
+
+/// An open scan's encoding on one device, and the decoder's outputs for it by prompt, so that
+/// an edit back to a prompt already decoded (an undo, a reshape) skips the decoder.
+#[derive(Clone)]
+struct Encoding {
+    /// The device generation it was made on.
+    generation: u64,
+    scan: Rc<EncodedScan>,
+    decoded: Rc<DecodeMemo>,
 }
 
 /// What the worker knows between messages.
@@ -193,26 +203,34 @@ async fn repredict(id: u64, instruction: &Instruction) -> Result<(), String> {
             .map(|o| (o.id, Rc::clone(&o.cloud), o.encoded.clone()))
     });
     let (open_id, cloud, encoded) = open.ok_or("no scan is open to predict again")?;
-    let encoded = match encoded {
-        Some((made_on, encoded)) if made_on == generation => encoded,
+    let encoding = match encoded {
+        Some(encoding) if encoding.generation == generation => encoding,
         _ => {
             let (encoded, _) = network.predict(&cloud, &watch).await?;
-            keep_encoding(open_id, generation, Rc::clone(&encoded));
-            encoded
+            keep_encoding(open_id, generation, encoded)
         }
     };
-    let predicted = network.repredict(&encoded, instruction, &watch).await?;
+    let predicted = network
+        .repredict(&encoding.scan, &encoding.decoded, instruction, &watch)
+        .await?;
     post(&predicted_message(id, predicted, &watch), None);
     Ok(())
 }
 
-/// Keeps `encoded` as the encoding of the open scan of request `id`, if it is still open.
-fn keep_encoding(id: u64, generation: u64, encoded: Rc<EncodedScan>) {
+/// Keeps `encoded` as the encoding of the open scan of request `id`, if it is still open,
+/// with an empty memo of its decoder outputs.
+fn keep_encoding(id: u64, generation: u64, encoded: Rc<EncodedScan>) -> Encoding {
+    let encoding = Encoding {
+        generation,
+        scan: encoded,
+        decoded: Rc::new(DecodeMemo::new()),
+    };
     STATE.with(|s| {
         if let Some(open) = s.borrow_mut().open.as_mut().filter(|o| o.id == id) {
-            open.encoded = Some((generation, encoded));
+            open.encoded = Some(encoding.clone());
         }
     });
+    encoding
 }
 
 fn predicted_message(id: u64, predicted: PredictedPattern, watch: &Stopwatch) -> FromWorker {

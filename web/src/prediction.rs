@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use design::Instruction;
-use predict::{Device, EncodedScan, PatternPredictor, PredictedPattern, Stage};
+use predict::{DecodeMemo, Device, EncodedScan, PatternPredictor, PredictedPattern, Stage};
 
 use crate::browser::{fetch_bytes, fetch_text, yield_to_browser};
 use crate::stopwatch::Stopwatch;
@@ -66,16 +66,17 @@ impl Network {
         Ok((Rc::new(encoded), predicted))
     }
 
-    /// The pattern of an encoded scan under `instruction` (decoder only, then its reshapes),
-    /// timed on `watch`.
+    /// The pattern of an encoded scan under `instruction` (decoder only, or its output recalled
+    /// from the scan's memo `decoded`; then its sketches and reshapes), timed on `watch`.
     pub async fn repredict(
         &self,
         scan: &EncodedScan,
+        decoded: &DecodeMemo,
         instruction: &Instruction,
         watch: &Stopwatch,
     ) -> Result<PredictedPattern, String> {
         self.predictor
-            .predict_instruction(scan, instruction, lap_and_yield(watch))
+            .predict_instruction_remembered(scan, instruction, decoded, lap_and_yield(watch))
             .await
             .map_err(|e| e.to_string())
     }
