@@ -9,7 +9,7 @@ use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
 use wasm_bindgen::JsCast;
 
 use crate::palette::slot_colour;
-use crate::pattern_sheet::{Sheet, SheetEdge, SheetPanel, build_sheet};
+use crate::pattern_sheet::{Sheet, SheetEdge, SheetPanel, StitchMark, build_sheet};
 use crate::stopwatch::timed;
 use crate::units::Units;
 
@@ -172,7 +172,7 @@ pub fn PatternView(
                 on:pointerleave=move |_| press.set(None)
                 on:click=on_click
             >
-                {move || sheet.get().map(|s| draw_sheet(&s, units, selected, hovered))}
+                {draw_sheet(sheet, units, selected, hovered)}
             </svg>
             <p id="edge-info" class="hint">
                 {move || hovered.get().unwrap_or_else(|| "Point at an edge to see its length.".to_string())}
@@ -183,104 +183,191 @@ pub fn PatternView(
     }
 }
 
+/// The sheet's panels, keyed by name: a panel whose drawing did not change keeps its nodes
+/// untouched, and one that changed keeps them too, with only the attributes that differ set
+/// again. An edit thus re-renders only what it changed.
 fn draw_sheet(
-    sheet: &Sheet,
+    sheet: Memo<Option<Sheet>>,
     units: RwSignal<Units>,
     selected: RwSignal<Option<String>>,
     hovered: RwSignal<Option<String>>,
-) -> impl IntoView + use<> {
-    let size = sheet.size;
-    let panels = sheet
-        .panels
-        .iter()
-        .map(|panel| draw_panel(panel, units, selected, hovered))
-        .collect_view();
-    let bar_y = size.y1 - 1.5;
+) -> impl IntoView {
+    let size = move || sheet.with(|s| s.as_ref().map_or(Rect::ZERO, |s| s.size));
+    let names = move || {
+        sheet.with(|s| {
+            s.as_ref()
+                .map(|s| s.panels.iter().map(|p| p.name.clone()).collect::<Vec<_>>())
+                .unwrap_or_default()
+        })
+    };
+    let bar_y = move || size().y1 - 1.5;
     view! {
-        <rect class="sheet" x=size.x0 y=size.y0 width=size.width() height=size.height()></rect>
-        {panels}
+        <Show when=move || sheet.with(Option::is_some)>
+        <rect class="sheet" x=move || size().x0 y=move || size().y0 width=move || size().width() height=move || size().height()></rect>
+        <For
+            each=names
+            key=|name| name.clone()
+            children=move |name: String| {
+                let key = name.clone();
+                let panel = Memo::new(move |_| {
+                    sheet.with(|s| {
+                        s.as_ref().and_then(|s| s.panels.iter().find(|p| p.name == key).cloned())
+                    })
+                });
+                draw_panel(name, panel, units, selected, hovered)
+            }
+        />
         <g class="scale-bar">
             <line x1=2.0 y1=bar_y x2=move || 2.0 + units.get().scale_bar_cm() y2=bar_y></line>
-            <text x=2.0 y=bar_y - 0.8 font-size="2.2">{move || units.get().format(units.get().scale_bar_cm())}</text>
+            <text x=2.0 y=move || bar_y() - 0.8 font-size="2.2">{move || units.get().format(units.get().scale_bar_cm())}</text>
         </g>
+        </Show>
     }
 }
 
+/// Panel `name` of the sheet, following `panel` (`None` only for the moment before it is removed).
 fn draw_panel(
-    panel: &SheetPanel,
+    name: String,
+    panel: Memo<Option<SheetPanel>>,
     units: RwSignal<Units>,
     selected: RwSignal<Option<String>>,
     hovered: RwSignal<Option<String>>,
-) -> impl IntoView + use<> {
-    let name = panel.name.clone();
+) -> impl IntoView {
+    let read = move |f: fn(&SheetPanel) -> String| {
+        move || panel.with(|p| p.as_ref().map(f).unwrap_or_default())
+    };
     let is_selected = {
         let name = name.clone();
-        move || selected.get().as_deref() == Some(name.as_str())
+        move || selected.with(|s| s.as_deref() == Some(name.as_str()))
     };
-    let colour = slot_colour(panel.slot);
-    let edges = panel
-        .edges
-        .iter()
-        .map(|edge| draw_edge(&panel.name, edge, units, hovered))
-        .collect_view();
-    let marks = panel
-        .edges
-        .iter()
-        .filter_map(|e| e.stitch.clone())
-        .map(|m| {
-            view! {
-                <text class="stitch-number" x=m.at.x y=m.at.y font-size=m.size_cm fill=m.colour data-stitch=m.number>
-                    {m.number}
-                </text>
-            }
+    let has_cut_line =
+        Memo::new(move |_| panel.with(|p| p.as_ref().is_some_and(|p| p.cut_line.is_some())));
+    let edge_indices = move || {
+        panel.with(|p| {
+            p.as_ref()
+                .map(|p| p.edges.iter().map(|e| e.index).collect::<Vec<_>>())
+                .unwrap_or_default()
         })
-        .collect_view();
+    };
+    let stitched_indices = move || {
+        panel.with(|p| {
+            p.as_ref()
+                .map(|p| {
+                    p.edges
+                        .iter()
+                        .filter(|e| e.stitch.is_some())
+                        .map(|e| e.index)
+                        .collect::<Vec<_>>()
+                })
+                .unwrap_or_default()
+        })
+    };
+    let label = move |f: fn(&SheetPanel) -> f64| move || panel.with(|p| p.as_ref().map_or(0.0, f));
+    let (edge_panel, label_text) = (name.clone(), name.clone());
     view! {
         <g
             class="panel"
             class:selected=is_selected
             data-panel=name
-            data-slot=panel.slot.map(|s| s.to_string()).unwrap_or_default()
+            data-slot=read(|p| p.slot.map(|s| s.to_string()).unwrap_or_default())
         >
-            {panel.cut_line.clone().map(|d| view! { <path class="cut-line" d=d></path> })}
-            <path class="sewing-line" d=panel.sewing_line.clone() fill=colour></path>
-            <path class="grainline" d=panel.grainline.clone()></path>
-            {edges}
-            {marks}
-            <text class="panel-name" x=panel.label_at.x y=panel.label_at.y font-size=panel.label_size_cm>{panel.name.clone()}</text>
+            {move || has_cut_line.get().then(|| view! {
+                <path class="cut-line" d=read(|p| p.cut_line.clone().unwrap_or_default())></path>
+            })}
+            <path class="sewing-line" d=read(|p| p.sewing_line.clone()) fill=move || panel.with(|p| slot_colour(p.as_ref().and_then(|p| p.slot)))></path>
+            <path class="grainline" d=read(|p| p.grainline.clone())></path>
+            <For
+                each=edge_indices
+                key=|index| *index
+                children=move |index| {
+                    let edge = Memo::new(move |_| {
+                        panel.with(|p| p.as_ref().and_then(|p| p.edges.iter().find(|e| e.index == index).cloned()))
+                    });
+                    draw_edge(edge_panel.clone(), edge, units, hovered)
+                }
+            />
+            <For
+                each=stitched_indices
+                key=|index| *index
+                children=move |index| {
+                    let mark = Memo::new(move |_| {
+                        panel.with(|p| {
+                            p.as_ref()
+                                .and_then(|p| p.edges.iter().find(|e| e.index == index))
+                                .and_then(|e| e.stitch.clone())
+                        })
+                    });
+                    draw_stitch_number(mark)
+                }
+            />
+            <text class="panel-name" x=label(|p| p.label_at.x) y=label(|p| p.label_at.y) font-size=label(|p| p.label_size_cm)>{label_text}</text>
         </g>
     }
 }
 
+/// A stitch's number beside one of its edges.
+fn draw_stitch_number(mark: Memo<Option<StitchMark>>) -> impl IntoView {
+    let at = move |f: fn(&StitchMark) -> f64| move || mark.with(|m| m.as_ref().map_or(0.0, f));
+    let number = move || mark.with(|m| m.as_ref().map_or(0, |m| m.number));
+    view! {
+        <text
+            class="stitch-number"
+            x=at(|m| m.at.x)
+            y=at(|m| m.at.y)
+            font-size=at(|m| m.size_cm)
+            fill=move || mark.with(|m| m.as_ref().map_or("none", |m| m.colour))
+            data-stitch=number
+        >
+            {number}
+        </text>
+    }
+}
+
+/// One edge of a panel, following `edge`: its path, its stitch colour and its length on hover.
 fn draw_edge(
-    panel: &str,
-    edge: &SheetEdge,
+    panel: String,
+    edge: Memo<Option<SheetEdge>>,
     units: RwSignal<Units>,
     hovered: RwSignal<Option<String>>,
-) -> impl IntoView + use<> {
-    let length = edge.length_cm;
-    let label = format!("{panel} edge {}", edge.index + 1);
-    let stitch = edge.stitch.as_ref().map(|m| m.number);
+) -> impl IntoView {
+    let length = move || edge.with(|e| e.as_ref().map_or(0.0, |e| e.length_cm));
+    let stitch =
+        move || edge.with(|e| e.as_ref().and_then(|e| e.stitch.as_ref().map(|m| m.number)));
     let describe = move || {
-        let mut text = format!("{label}: {}", units.get().format(length));
-        if let Some(n) = stitch {
+        let index = edge.with(|e| e.as_ref().map_or(0, |e| e.index));
+        let mut text = format!(
+            "{panel} edge {}: {}",
+            index + 1,
+            units.get().format(length())
+        );
+        if let Some(n) = stitch() {
             text.push_str(&format!(", stitch {n}"));
         }
         text
     };
     let hover = describe.clone();
-    let (stroke, class) = match &edge.stitch {
-        Some(mark) => (mark.colour, "edge stitched"),
-        None => ("none", "edge"),
+    let stroke = move || {
+        edge.with(|e| {
+            e.as_ref()
+                .and_then(|e| e.stitch.as_ref())
+                .map_or("none", |m| m.colour)
+        })
+    };
+    let class = move || {
+        if stitch().is_some() {
+            "edge stitched"
+        } else {
+            "edge"
+        }
     };
     view! {
         <path
             class=class
-            d=edge.path.clone()
+            d=move || edge.with(|e| e.as_ref().map(|e| e.path.clone()).unwrap_or_default())
             stroke=stroke
-            data-edge=edge.index
-            data-length-cm=format!("{length:.2}")
-            data-stitch=stitch.map(|n| n.to_string()).unwrap_or_default()
+            data-edge=move || edge.with(|e| e.as_ref().map_or(0, |e| e.index))
+            data-length-cm=move || format!("{:.2}", length())
+            data-stitch=move || stitch().map(|n| n.to_string()).unwrap_or_default()
             on:pointerenter=move |_| hovered.set(Some(hover()))
             on:pointerleave=move |_| hovered.set(None)
         >
@@ -357,5 +444,107 @@ fn StitchWarnings(sheet: Memo<Option<Sheet>>, units: RwSignal<Units>) -> impl In
             })
             .collect_view();
         Some(view! { <ul id="stitch-warnings" class="warnings">{items}</ul> })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pattern::classes::class_slot;
+    use pattern::templates::template;
+    use wasm_bindgen_test::*;
+
+    wasm_bindgen_test_configure!(run_in_browser);
+
+    /// The tee template with its panels' slots.
+    fn tee() -> SlottedPattern {
+        let pattern = template("tee").unwrap();
+        let panel_slots = pattern
+            .panels
+            .keys()
+            .filter_map(|name| class_slot("tee", name).map(|slot| (name.clone(), slot)))
+            .collect();
+        SlottedPattern {
+            pattern,
+            panel_slots,
+        }
+    }
+
+    /// Panel `name`'s group element and its sewing-line path data.
+    fn drawn(root: &web_sys::Element, name: &str) -> (web_sys::Element, String) {
+        let group = root
+            .query_selector(&format!("g[data-panel='{name}']"))
+            .unwrap()
+            .unwrap_or_else(|| panic!("{name} is not drawn"));
+        let line = group.query_selector(".sewing-line").unwrap().unwrap();
+        (group, line.get_attribute("d").unwrap())
+    }
+
+    #[wasm_bindgen_test]
+    async fn an_edit_redraws_the_panels_it_changed_in_place_and_leaves_the_others_alone() {
+        let document = web_sys::window().unwrap().document().unwrap();
+        let root = document.create_element("div").unwrap();
+        document.body().unwrap().append_child(&root).unwrap();
+        let shown = RwSignal::new(Some(tee()));
+        let (selected, units, seam) = (
+            RwSignal::new(None),
+            RwSignal::new(Units::Cm),
+            RwSignal::new(true),
+        );
+        let _mounted = leptos::mount::mount_to(root.clone().unchecked_into(), move || {
+            view! { <PatternView shown=Signal::from(shown) selected=selected units=units seam=seam /> }
+        });
+        leptos::task::tick().await;
+        let old_sheet = build_sheet(
+            &tee().pattern,
+            |n| tee().slot_of(n),
+            DEFAULT_SEAM_ALLOWANCE_CM,
+        );
+        let before: Vec<_> = old_sheet
+            .panels
+            .iter()
+            .map(|p| drawn(&root, &p.name))
+            .collect();
+
+        // Move a corner of the panel drawn last, which moves no other panel on the sheet.
+        let mut edited = tee();
+        let last = old_sheet.panels.last().unwrap().name.clone();
+        edited.pattern.panels.get_mut(&last).unwrap().vertices[0].x += 1.5;
+        let new_sheet = build_sheet(
+            &edited.pattern,
+            |n| edited.slot_of(n),
+            DEFAULT_SEAM_ALLOWANCE_CM,
+        );
+        let unchanged: Vec<&str> = old_sheet
+            .panels
+            .iter()
+            .filter(|p| new_sheet.panels.contains(p))
+            .map(|p| p.name.as_str())
+            .collect();
+        assert!(!unchanged.is_empty() && !unchanged.contains(&last.as_str()));
+        shown.set(Some(edited));
+        leptos::task::tick().await;
+
+        for (panel, (group, line)) in old_sheet.panels.iter().zip(&before) {
+            let name = panel.name.as_str();
+            let (group_after, line_after) = drawn(&root, name);
+            assert!(
+                group.is_same_node(Some(&group_after)),
+                "{name} was drawn anew"
+            );
+            let expected = &new_sheet
+                .panels
+                .iter()
+                .find(|p| p.name == name)
+                .unwrap()
+                .sewing_line;
+            assert_eq!(&line_after, expected, "{name}");
+            if unchanged.contains(&name) {
+                assert_eq!(line, &line_after, "{name}");
+            } else {
+                assert_ne!(line, &line_after, "{name}");
+            }
+        }
+        root.remove();
     }
 }
