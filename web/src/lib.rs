@@ -20,6 +20,7 @@ mod palette;
 mod pattern_sheet;
 mod pattern_view;
 mod placed_outlines;
+mod point_raster;
 mod prediction;
 mod progress;
 mod prompt_box;

@@ -5,16 +5,23 @@ use std::sync::Arc;
 
 use leptos::html::Canvas;
 use leptos::prelude::*;
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{Clamped, JsCast};
+use web_sys::ImageData;
 
 use crate::orbit::{Framing, Orbit};
 use crate::palette::slot_colour;
 use crate::placed_outlines::PlacedOutline;
+use crate::point_raster::raster_points;
 use crate::stopwatch::timed;
 
-/// Shades of the points, far to near.
-const DEPTH_SHADES: [&str; 6] = [
-    "#b9c1c6", "#a3adb3", "#8c989f", "#75838b", "#5f6e77", "#485963",
+/// Shades of the points, far to near (`#b9c1c6` to `#485963`).
+const DEPTH_SHADES: [[u8; 3]; 6] = [
+    [0xb9, 0xc1, 0xc6],
+    [0xa3, 0xad, 0xb3],
+    [0x8c, 0x98, 0x9f],
+    [0x75, 0x83, 0x8b],
+    [0x5f, 0x6e, 0x77],
+    [0x48, 0x59, 0x63],
 ];
 
 /// The canvas with its orbit camera.
@@ -81,15 +88,17 @@ fn draw(
 ) {
     let ratio = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
     let (width, height) = (
-        (canvas.client_width() as f64 * ratio).max(1.0),
-        (canvas.client_height() as f64 * ratio).max(1.0),
+        (canvas.client_width() as f64 * ratio).max(1.0).floor(),
+        (canvas.client_height() as f64 * ratio).max(1.0).floor(),
     );
-    canvas.set_width(width as u32);
-    canvas.set_height(height as u32);
+    // Setting a canvas's size, even to the same, reallocates and clears it: only on a resize.
+    if canvas.width() != width as u32 || canvas.height() != height as u32 {
+        canvas.set_width(width as u32);
+        canvas.set_height(height as u32);
+    }
     let Some(context) = crate::browser::context_2d(canvas) else {
         return;
     };
-    context.clear_rect(0.0, 0.0, width, height);
     let to_f64 = |p: &[f32; 3]| p.map(f64::from);
     let framing = Framing::around(
         points
@@ -102,13 +111,23 @@ fn draw(
         .map(|p| orbit.project(&framing, to_f64(p), width, height))
         .collect();
     projected.sort_by(|a, b| a.depth.total_cmp(&b.depth));
-    let size = 2.0 * ratio;
-    let bucket = projected.len().div_ceil(DEPTH_SHADES.len()).max(1);
-    for (shade, chunk) in projected.chunks(bucket).enumerate() {
-        context.set_fill_style_str(DEPTH_SHADES[shade.min(DEPTH_SHADES.len() - 1)]);
-        for p in chunk {
-            context.fill_rect(p.x - size / 2.0, p.y - size / 2.0, size, size);
+    // The points replace every pixel, clearing the last drawing with them.
+    let raster = raster_points(
+        &projected,
+        width as usize,
+        height as usize,
+        2.0 * ratio,
+        &DEPTH_SHADES,
+    );
+    match ImageData::new_with_u8_clamped_array_and_sh(
+        Clamped(&raster.rgba),
+        width as u32,
+        height as u32,
+    ) {
+        Ok(image) => {
+            let _ = context.put_image_data(&image, 0.0, 0.0);
         }
+        Err(_) => context.clear_rect(0.0, 0.0, width, height),
     }
     context.set_line_width(2.0 * ratio);
     for outline in outlines {
