@@ -217,8 +217,10 @@ impl PatternPredictor {
         instruction: &Instruction,
         pause: impl AsyncFn(Stage),
     ) -> Result<PredictedPattern, PredictError> {
-        self.predict_instruction_remembered(scan, instruction, &DecodeMemo::new(), pause)
-            .await
+        let predicted = self
+            .predict_paused(scan, &instruction_prompt(instruction), pause)
+            .await?;
+        Ok(drawn_and_reshaped(predicted, instruction))
     }
 
     /// [`Self::predict_instruction`], reading the decoder's output from `memo` when the
@@ -244,11 +246,9 @@ impl PatternPredictor {
                 decoded
             }
         };
-        let mut predicted = prediction_to_pattern(prediction, &prompt, self.source);
+        let predicted = prediction_to_pattern(prediction, &prompt, self.source);
         pause(Stage::Assembled).await;
-        predicted.sketched = apply_sketches(&mut predicted, instruction);
-        predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);
-        Ok(predicted)
+        Ok(drawn_and_reshaped(predicted, instruction))
     }
 
     /// The pattern of `scan` under `prompt`, awaiting `pause` after the decoder
@@ -265,6 +265,17 @@ impl PatternPredictor {
         pause(Stage::Assembled).await;
         Ok(predicted)
     }
+}
+
+/// `predicted` with `instruction`'s sketched panels drawn along their sketches and its reshapes
+/// applied, each reported.
+fn drawn_and_reshaped(
+    mut predicted: PredictedPattern,
+    instruction: &Instruction,
+) -> PredictedPattern {
+    predicted.sketched = apply_sketches(&mut predicted, instruction);
+    predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);
+    predicted
 }
 
 /// The pattern of `prediction`: a panel for every slot the prompt keeps (see [`Prompt::keeps`])

@@ -9,7 +9,7 @@ use model::Device;
 use pattern::Pattern;
 use pattern::seam_truing::TRUE_WITHIN_CM;
 use pattern::validation::{Severity, validate};
-use predict::{DecodeMemo, SAMPLING_SEED, Stage, no_pause, scan_cloud};
+use predict::{DecodeMemo, EncodedScan, SAMPLING_SEED, Stage, no_pause, scan_cloud};
 use predict::{PatternPredictor, PredictedPattern, instruction_prompt};
 use scan_import::read_scan;
 
@@ -76,15 +76,10 @@ fn seen_samples_give_valid_patterns_with_their_panel_count() {
 #[test]
 fn no_sleeves_removes_the_sleeves_and_keeps_the_rest() {
     let predictor = predictor();
-    let (scan, first) =
-        block_on(predictor.predict_cloud(&cloud_of("tee", SAMPLING_SEED), no_pause)).unwrap();
-    let mut active = vec![false; model::SLOT_COUNT];
-    for slot in slots(&first) {
-        active[slot] = true;
-    }
+    let (scan, first, plain) = predicted_as_page_does(&predictor, "tee");
     let understood = interpret("no sleeves");
     assert!(understood.unknown.is_empty());
-    let instruction = understood.apply(&Instruction::from_active(&active));
+    let instruction = understood.apply(&plain);
     let edited = block_on(predictor.predict(&scan, &instruction_prompt(&instruction))).unwrap();
     assert_valid(&edited, "tee without sleeves");
     let sleeves = [3, 4, 5, 6];
@@ -254,6 +249,21 @@ fn every_sample_is_predicted_with_its_seams_trued_to_a_millimetre_and_its_sides_
     }
 }
 
+/// The sample predicted as the page predicts an opened scan (no instruction, the views' vote),
+/// with its encoding for later edits and the instruction of the slots it found.
+fn predicted_as_page_does(
+    predictor: &PatternPredictor,
+    sample: &str,
+) -> (EncodedScan, PredictedPattern, Instruction) {
+    let (scan, first) =
+        block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
+    let mut active = vec![false; model::SLOT_COUNT];
+    for slot in slots(&first) {
+        active[slot] = true;
+    }
+    (scan, first, Instruction::from_active(&active))
+}
+
 /// The sample's pattern before and after `prompt`, as the page and `tailor predict --prompt`
 /// make them: predicted without instruction, then decoded under the edited instruction.
 fn before_and_after(
@@ -261,16 +271,11 @@ fn before_and_after(
     sample: &str,
     prompt: &str,
 ) -> (PredictedPattern, PredictedPattern) {
-    let (scan, first) =
-        block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
-    let mut active = vec![false; model::SLOT_COUNT];
-    for slot in slots(&first) {
-        active[slot] = true;
-    }
+    let (scan, first, plain) = predicted_as_page_does(predictor, sample);
     let understood = interpret(prompt);
     assert!(understood.unknown.is_empty(), "{prompt}: {understood:?}");
     assert!(!understood.reshapes.is_empty(), "{prompt}: {understood:?}");
-    let instruction = understood.apply(&Instruction::from_active(&active));
+    let instruction = understood.apply(&plain);
     let edited = block_on(predictor.predict_instruction(&scan, &instruction, no_pause)).unwrap();
     assert_valid(&edited, prompt);
     let apart: Vec<_> = pattern::stitch_mismatches(&edited.pattern, TRUE_WITHIN_CM)
@@ -375,13 +380,7 @@ fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems()
 #[test]
 fn an_edit_back_to_a_decoded_prompt_recalls_the_decoder_output_and_gives_the_same_pattern() {
     let predictor = predictor();
-    let (scan, first) =
-        block_on(predictor.predict_cloud(&cloud_of("tee", SAMPLING_SEED), no_pause)).unwrap();
-    let mut active = vec![false; model::SLOT_COUNT];
-    for slot in slots(&first) {
-        active[slot] = true;
-    }
-    let plain = Instruction::from_active(&active);
+    let (scan, _, plain) = predicted_as_page_does(&predictor, "tee");
     // A reshape hands the decoder the same prompt as the plain instruction.
     let longer = interpret("sleeves 10 cm longer").apply(&plain);
     let memo = DecodeMemo::new();
