@@ -92,7 +92,45 @@ ensure_ezdxf() {
   fi
 }
 
+# The tools that turn the app's modules into the page: wasm-bindgen-cli, then Trunk.
+ensure_app_tools() {
+  ensure_wasm_bindgen
+  ensure_trunk
+}
+
+# The app's two wasm modules, compiled as `trunk build --release` compiles them (web/index.html:
+# the `wasm` profile, one crate at a time), so that Trunk then finds them built.
+build_app_modules() {
+  local crate
+  for crate in web web_gpu; do
+    say "compiling the app's module $crate for wasm32"
+    cargo build --lib --target wasm32-unknown-unknown --profile wasm -p "$crate"
+  done
+}
+
+# On a cold machine, installing the tools, compiling the app and compiling the native crates each
+# leave a core idle much of the time (one large crate at a time, a link, a download), so they run
+# side by side. Cargo locks its target folder per profile: the `wasm` profile's builds and the
+# native test build do not wait for each other.
+#   beside NAME COMMAND...  runs COMMAND in the background, its output kept in a log;
+#   joined NAME             waits for it, prints its headings, or its log and stops if it failed.
+beside_logs="$(mktemp -d)"
+trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$beside_logs"' EXIT
+beside() {
+  local name="$1"
+  shift
+  ("$@") >"$beside_logs/$name.log" 2>&1 &
+  printf '%s' "$!" >"$beside_logs/$name.pid"
+}
+joined() {
+  local name="$1"
+  if ! wait "$(cat "$beside_logs/$name.pid")"; then
+    cat "$beside_logs/$name.log"
+    say "$name failed (its output is above)"
+    exit 1
+  fi
+  grep -a '==>' "$beside_logs/$name.log" || true
+}
+
 ensure_wasm_target
-ensure_wasm_bindgen
-ensure_trunk
 cd "$repo_root"
