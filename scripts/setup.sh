@@ -102,7 +102,7 @@ ensure_app_tools() {
 # the `wasm` profile, one crate at a time), so that Trunk then finds them built.
 build_app_modules() {
   local crate
-  for crate in web web_gpu; do
+  for crate in web_cpu web_gpu; do
     say "compiling the app's module $crate for wasm32"
     cargo build --lib --target wasm32-unknown-unknown --profile wasm -p "$crate"
   done

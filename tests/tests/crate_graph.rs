@@ -120,6 +120,12 @@ fn dependencies_point_one_way_and_the_page_reaches_the_network_through_predict()
         !reachable(&members, "web").contains("training"),
         "the browser build carries training code"
     );
+    let web_cpu = &members["web_cpu"];
+    assert_eq!(
+        web_cpu.uses,
+        BTreeSet::from(["web".to_string()]),
+        "the page's module is the web crate as it is, nothing else"
+    );
     let web_gpu = &members["web_gpu"];
     assert_eq!(
         web_gpu.uses,
