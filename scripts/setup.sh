@@ -47,22 +47,27 @@ SHIM
 
 # wasm-bindgen-cli must equal the wasm-bindgen of Cargo.lock, or Trunk tries to download one.
 # Without its TLS stack (aws-lc, minutes of C): its test runner talks plain HTTP to ChromeDriver.
+# At opt-level 1, which compiles in less time than its release profile's 3 and still turns the
+# app's modules into the page's in seconds.
 ensure_wasm_bindgen() {
   local wanted
   wanted=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' "$repo_root/Cargo.lock")
   if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$wanted" ] ||
     ! command -v wasm-bindgen-test-runner >/dev/null; then
     say "installing wasm-bindgen-cli $wanted"
-    cargo install wasm-bindgen-cli --version "$wanted" --no-default-features --force
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=1 \
+      cargo install wasm-bindgen-cli --version "$wanted" --no-default-features --force
   fi
 }
 
 # Trunk without its TLS stacks and update check (it fetches nothing here: the tools above are
-# installed beforehand), and without its fat-LTO release profile: 13 minutes cold become about 4.
+# installed beforehand), and without its fat-LTO release profile: 13 minutes cold became about
+# 5 at opt-level 1. Unoptimised it compiles faster still: its work here is copying files and
+# hashing them, a second or two.
 ensure_trunk() {
   if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
     say "installing trunk $TRUNK_VERSION"
-    CARGO_PROFILE_RELEASE_LTO=off CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_OPT_LEVEL=1 \
+    CARGO_PROFILE_RELEASE_LTO=off CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_OPT_LEVEL=0 \
       cargo install trunk --version "$TRUNK_VERSION" --locked --no-default-features --force
   fi
 }
@@ -115,7 +120,8 @@ build_app_modules() {
 #   beside NAME COMMAND...  runs COMMAND in the background, its output kept in a log;
 #   joined NAME             waits for it, prints its headings, or its log and stops if it failed.
 beside_logs="$(mktemp -d)"
-trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$beside_logs"' EXIT
+# On the way out: whatever still runs beside (after a failure) stops, and the logs go.
+trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$beside_logs"' EXIT
 beside() {
   local name="$1"
   shift
