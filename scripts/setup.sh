@@ -47,8 +47,8 @@ SHIM
 
 # wasm-bindgen-cli must equal the wasm-bindgen of Cargo.lock, or Trunk tries to download one.
 # Without its TLS stack (aws-lc, minutes of C): its test runner talks plain HTTP to ChromeDriver.
-# At opt-level 1, which compiles in less time than its release profile's 3 and still turns the
-# app's modules into the page's in seconds.
+# At opt-level 1 rather than its release profile's 3, to compile in less time; it still turns the
+# app's modules into the page's in seconds (the saving was not measured apart from the other builds).
 ensure_wasm_bindgen() {
   local wanted
   wanted=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' "$repo_root/Cargo.lock")
@@ -62,8 +62,8 @@ ensure_wasm_bindgen() {
 
 # Trunk without its TLS stacks and update check (it fetches nothing here: the tools above are
 # installed beforehand), and without its fat-LTO release profile: 13 minutes cold became about
-# 5 at opt-level 1. Unoptimised it compiles faster still: its work here is copying files and
-# hashing them, a second or two.
+# 5 at opt-level 1. Unoptimised, to compile in less time still (not measured alone): its work here
+# is copying files and hashing them, a second or two.
 ensure_trunk() {
   if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
     say "installing trunk $TRUNK_VERSION"
@@ -113,9 +113,9 @@ build_app_modules() {
   done
 }
 
-# On a cold machine, installing the tools, compiling the app and compiling the native crates each
-# leave a core idle much of the time (one large crate at a time, a link, a download), so they run
-# side by side. Cargo locks its target folder per profile: the `wasm` profile's builds and the
+# On a cold machine, installing the tools, compiling the app and compiling the native crates run
+# side by side, so that each fills the idle time the others leave (one large crate at a time, a
+# link, a download). Measured cold, that gain was small: the builds keep both cores busy anyway. Cargo locks its target folder per profile: the `wasm` profile's builds and the
 # native test build do not wait for each other.
 #   beside NAME COMMAND...  runs COMMAND in the background, its output kept in a log;
 #   joined NAME             waits for it, prints its headings, or its log and stops if it failed.
