@@ -1,4 +1,5 @@
-//! Panel L2 (FACTS §5, as NeuralTailor computes it).
+//! Panel L2 (FACTS §5, as NeuralTailor computes it), and its uncentred form: the loops where
+//! the panels sit in 3D.
 
 use kurbo::{Point, Vec2};
 
@@ -31,6 +32,46 @@ pub fn loop_l2(predicted: &[Point], truth: &[Point]) -> f64 {
         .map(|shift| {
             (0..n)
                 .map(|i| (p[i] - t[(i + shift) % n]).hypot())
+                .sum::<f64>()
+                / n as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Panel L2 without the centring: the mean distance (cm) between the two panels' loop vertices
+/// where each panel sits in the garment's 3D frame, with the ground-truth loop's start shifted
+/// cyclically to the best fit. A shorter loop is padded with its own centroid.
+pub fn placed_panel_l2(predicted: &Panel, truth: &Panel) -> f64 {
+    let placed = |panel: &Panel| -> Vec<[f64; 3]> {
+        panel
+            .loop_points()
+            .into_iter()
+            .map(|p| panel.point_3d(p))
+            .collect()
+    };
+    placed_loop_l2(&placed(predicted), &placed(truth))
+}
+
+/// [`placed_panel_l2`] on two loops of 3D points.
+pub fn placed_loop_l2(predicted: &[[f64; 3]], truth: &[[f64; 3]]) -> f64 {
+    let n = predicted.len().max(truth.len());
+    if n == 0 {
+        return 0.0;
+    }
+    let padded = |points: &[[f64; 3]]| -> Vec<[f64; 3]> {
+        let count = points.len().max(1) as f64;
+        let mean = [0, 1, 2].map(|i| points.iter().map(|p| p[i]).sum::<f64>() / count);
+        let mut out = points.to_vec();
+        out.resize(n, mean);
+        out
+    };
+    let (p, t) = (padded(predicted), padded(truth));
+    let distance =
+        |a: [f64; 3], b: [f64; 3]| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+    (0..truth.len().max(1))
+        .map(|shift| {
+            (0..n)
+                .map(|i| distance(p[i], t[(i + shift) % n]))
                 .sum::<f64>()
                 / n as f64
         })
@@ -71,5 +112,31 @@ mod tests {
         let l2 = loop_l2(&truth[..3], &truth);
         assert!(l2 > 0.1);
         assert!(panel_l2(&Panel::polygon(truth.clone()), &Panel::polygon(truth)) < 1e-12);
+    }
+
+    #[test]
+    fn a_panel_moved_in_3d_costs_its_distance_only_when_placed() {
+        let truth = Panel::polygon(square(0.0));
+        let mut moved = truth.clone();
+        moved.translation = [0.0, 0.0, 3.0];
+        // Every vertex is 3 cm off in z; the centred Panel L2 sees none of it.
+        assert!((placed_panel_l2(&moved, &truth) - 3.0).abs() < 1e-12);
+        assert!(panel_l2(&moved, &truth) < 1e-12);
+        // Turned a half turn about y, the square (0..2 in x) lands on -2..0: at the best start
+        // the two vertices on the axis stay and the other two are 4 cm off, a mean of 2.
+        let mut turned = truth.clone();
+        turned.rotation = [0.0, 180.0, 0.0];
+        let l2 = placed_panel_l2(&turned, &truth);
+        assert!((l2 - 2.0).abs() < 1e-9, "{l2}");
+    }
+
+    #[test]
+    fn a_placed_loop_missing_a_vertex_is_padded_with_its_centroid() {
+        let truth = [[0.0, 0.0, 0.0], [3.0, 0.0, 0.0], [0.0, 3.0, 0.0]];
+        // Two of three vertices right and the third padded with their mean (1.5, 0, 0), which
+        // at the best start stands against (0, 3, 0): sqrt(1.5² + 3²) over the three vertices.
+        let l2 = placed_loop_l2(&truth[..2], &truth);
+        let expected = (1.5f64.powi(2) + 9.0).sqrt() / 3.0;
+        assert!((l2 - expected).abs() < 1e-12, "{l2} against {expected}");
     }
 }

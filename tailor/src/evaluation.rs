@@ -5,7 +5,7 @@
 use std::collections::HashSet;
 
 use pattern::mask::{CM_PER_PIXEL, MASK_SIZE, MaskFrame, rasterize_in};
-use pattern::metrics::panel_l2;
+use pattern::metrics::{panel_l2, placed_panel_l2};
 use pattern::seam_truing::TRUE_WITHIN_CM;
 use pattern::{Panel, Quaternion, stitch_mismatches};
 use predict::{OutlineSource, PredictedPattern};
@@ -24,10 +24,12 @@ pub struct TruthPanel {
 #[derive(Clone, Debug, Default)]
 pub struct Tally {
     patterns: usize,
+    right_slot_set: usize,
     right_panel_count: usize,
     matched_panels: usize,
     right_edge_count: usize,
     panel_l2: f64,
+    placed_panel_l2: f64,
     rotation_l2: f64,
     translation_l2: f64,
     stitches_predicted: usize,
@@ -45,10 +47,14 @@ pub struct Tally {
 pub struct Summary {
     /// Garments evaluated.
     pub patterns: usize,
-    /// Mean Panel L2 over the panels present in both (cm).
+    /// Mean Panel L2 over the panels present in both (cm), each loop centred.
     pub panel_l2_cm: f64,
-    /// Share of patterns with the right number of panels (%).
+    /// Mean Panel L2 without centring, each loop where its panel sits in 3D (cm).
+    pub placed_panel_l2_cm: f64,
+    /// Share of patterns with the right slot set: every true panel's slot and no other (%).
     pub panels_pct: f64,
+    /// Share of patterns with the right number of panels, whatever their slots (%).
+    pub panel_count_pct: f64,
     /// Share of matched panels with the right number of edges (%).
     pub edges_pct: f64,
     /// Mean quaternion L2 of the matched panels.
@@ -96,6 +102,12 @@ impl Tally {
         if predicted.panel_slots.len() == truth.len() {
             self.right_panel_count += 1;
         }
+        let predicted_slots: HashSet<usize> =
+            predicted.panel_slots.iter().map(|(_, s)| *s).collect();
+        let true_slots: HashSet<usize> = truth.iter().map(|t| t.slot).collect();
+        if predicted_slots == true_slots {
+            self.right_slot_set += 1;
+        }
         for t in truth {
             let Some((name, _)) = predicted.panel_slots.iter().find(|(_, s)| *s == t.slot) else {
                 continue;
@@ -108,6 +120,7 @@ impl Tally {
                 self.right_edge_count += 1;
             }
             self.panel_l2 += panel_l2(panel, &t.panel);
+            self.placed_panel_l2 += placed_panel_l2(panel, &t.panel);
             let truth_rotation = Quaternion::from_euler_xyz(t.panel.rotation);
             self.rotation_l2 += Quaternion::from_xyzw(predicted.output.rotations[t.slot])
                 .distance_to(truth_rotation);
@@ -145,7 +158,9 @@ impl Tally {
         Summary {
             patterns: self.patterns,
             panel_l2_cm: per_panel(self.panel_l2),
-            panels_pct: share(self.right_panel_count, self.patterns),
+            placed_panel_l2_cm: per_panel(self.placed_panel_l2),
+            panels_pct: share(self.right_slot_set, self.patterns),
+            panel_count_pct: share(self.right_panel_count, self.patterns),
             edges_pct: share(self.right_edge_count, self.matched_panels),
             rotation_l2: per_panel(self.rotation_l2),
             translation_l2_cm: per_panel(self.translation_l2),

@@ -5,6 +5,7 @@ mod evaluation;
 mod loss_plot;
 mod peak_memory;
 mod predictor_weights;
+mod template_mean;
 
 use std::process::ExitCode;
 

@@ -6,6 +6,7 @@ pub mod batch;
 pub mod example_loader;
 pub mod losses;
 pub mod prompt_mixing;
+pub mod scan_like;
 pub mod synthetic;
 pub mod train_step;
 pub mod training_set;

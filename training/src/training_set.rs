@@ -1,18 +1,21 @@
 //! The training examples of a run held in memory, and the random batches drawn from them: each
 //! epoch is a seeded permutation, each example gets a fresh random subset of its cloud and a
 //! random prompt (see [`PromptMixing`]), a share of them a part transplant first (see
-//! [`crate::transplant`]). Everything random derives from the run's seed and the step, so a
+//! [`crate::transplant`]) and a share a scan-like cloud (see [`crate::scan_like`]). Everything random derives from the run's seed and the step, so a
 //! resumed run draws the same batches as an uninterrupted one.
 
 use std::path::Path;
 
 use burn::tensor::Device;
+use glam::{Quat, Vec3};
+use model::unit_frame::FRAME_SCALE_CM;
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 
 use crate::batch::{Batch, TrainingExample};
 use crate::example_loader::{LoadError, load_example, load_point_origins, split_items};
 use crate::prompt_mixing::PromptMixing;
+use crate::scan_like::{ScanLikeParams, scan_like};
 use crate::transplant::{PART_GROUPS, PointOrigins, put_on, take_off};
 use model::network::PersonalTailorConfig;
 
@@ -29,6 +32,8 @@ pub struct TrainingSet {
     pub origins: Vec<PointOrigins>,
     /// Share of training examples given a part transplant.
     pub transplant_share: f32,
+    /// Share of training examples whose cloud is made scan-like, and how.
+    pub scan_like: (f32, ScanLikeParams),
 }
 
 /// A uniform value in `[0, 1)` from 24 random bits.
@@ -55,6 +60,7 @@ impl TrainingSet {
                 .map(|dir| load_point_origins(dir, &stored))
                 .collect::<Result<_, _>>()?,
             transplant_share: 0.0,
+            scan_like: (0.0, ScanLikeParams::default()),
         })
     }
 
@@ -73,9 +79,22 @@ impl TrainingSet {
         }
     }
 
+    /// This set with `share` of its training examples given scan-like clouds made by `params`.
+    pub fn with_scan_like(self, share: f32, params: ScanLikeParams) -> Self {
+        Self {
+            scan_like: (share, params),
+            ..self
+        }
+    }
+
     /// Example `index` with a part group taken off or another example's put on, for a
-    /// `transplant_share` of draws; `None` for the others and where no transplant fits.
-    fn transplanted(&self, index: usize, rng: &mut ChaCha8Rng) -> Option<TrainingExample> {
+    /// `transplant_share` of draws, with its point origins; `None` for the others and where no
+    /// transplant fits.
+    fn transplanted(
+        &self,
+        index: usize,
+        rng: &mut ChaCha8Rng,
+    ) -> Option<(TrainingExample, PointOrigins)> {
         let origins = self.origins.get(index)?;
         if self.origins.len() != self.examples.len()
             || self.transplant_share <= 0.0
@@ -96,14 +115,65 @@ impl TrainingSet {
         let &(g, puts_on) = choices.get(pick(choices.len(), rng))?;
         let group = &PART_GROUPS[g];
         if !puts_on {
-            return Some(take_off(example, origins, group).0);
+            return Some(take_off(example, origins, group));
         }
         let donors: Vec<usize> = (0..self.examples.len())
             .filter(|&i| group.worn_by(&self.examples[i]))
             .collect();
         let &donor = donors.get(pick(donors.len(), rng))?;
         let donor = (&self.examples[donor], self.origins.get(donor)?);
-        Some(put_on((example, origins), donor, group).0)
+        Some(put_on((example, origins), donor, group))
+    }
+
+    /// `example` with a scan-like cloud for a `scan_like` share of draws (when its point
+    /// origins are known): the cloud re-centred on its new centroid, the target placements
+    /// turned and moved with it.
+    fn scan_like_draw(
+        &self,
+        example: TrainingExample,
+        origins: Option<&PointOrigins>,
+        rng: &mut ChaCha8Rng,
+    ) -> TrainingExample {
+        let (share, params) = &self.scan_like;
+        let Some(origins) = origins else {
+            return example;
+        };
+        if *share <= 0.0
+            || uniform(rng) >= *share
+            || origins.slots.len() * 3 != example.points.len()
+        {
+            return example;
+        }
+        let cm: Vec<[f32; 3]> = example
+            .points
+            .as_chunks::<3>()
+            .0
+            .iter()
+            .map(|p| p.map(|v| v * FRAME_SCALE_CM))
+            .collect();
+        let scan = scan_like(&cm, &origins.slots, params, rng);
+        let count = scan.points.len().max(1) as f32;
+        let centroid = scan
+            .points
+            .iter()
+            .fold(Vec3::ZERO, |sum, &p| sum + Vec3::from(p))
+            / count;
+        let mut out = example;
+        out.points = scan
+            .points
+            .iter()
+            .flat_map(|&p| ((Vec3::from(p) - centroid) / FRAME_SCALE_CM).to_array())
+            .collect();
+        for t in out.translations.chunks_exact_mut(3) {
+            let moved = scan.rotation * Vec3::new(t[0], t[1], t[2]) - centroid / FRAME_SCALE_CM;
+            t.copy_from_slice(&moved.to_array());
+        }
+        for q in out.rotations.chunks_exact_mut(4) {
+            let turned = (scan.rotation * Quat::from_xyzw(q[0], q[1], q[2], q[3])).normalize();
+            let turned = if turned.w < 0.0 { -turned } else { turned };
+            q.copy_from_slice(&turned.to_array());
+        }
+        out
     }
 
     /// The example order of `epoch`.
@@ -144,10 +214,16 @@ impl TrainingSet {
             .batch_indices(seed, step, size)
             .into_iter()
             .map(|index| {
-                let transplanted = self.transplanted(index, &mut rng);
-                let source = transplanted.as_ref().unwrap_or(&self.examples[index]);
+                let (source, origins) = match self.transplanted(index, &mut rng) {
+                    Some((example, origins)) => (example, Some(origins)),
+                    None => (
+                        self.examples[index].clone(),
+                        self.origins.get(index).cloned(),
+                    ),
+                };
+                let source = self.scan_like_draw(source, origins.as_ref(), &mut rng);
                 let mut random = || uniform(&mut rng);
-                let mut example = mixing.apply(source, &mut random);
+                let mut example = mixing.apply(&source, &mut random);
                 example.points = random_subset(&example.points, config.points, &mut rng);
                 example
             })
@@ -210,6 +286,7 @@ mod tests {
             examples: synthetic_examples(&config, 10, 1),
             origins: Vec::new(),
             transplant_share: 0.0,
+            scan_like: (0.0, ScanLikeParams::default()),
         };
         let mut seen: Vec<usize> = (0..5).flat_map(|s| set.batch_indices(9, s, 2)).collect();
         seen.sort();

@@ -1,13 +1,15 @@
 //! `tailor eval --data DIR --weights WEIGHTS [--json OUT]`: the evaluation table.
 //!
-//! For the seen and unseen test splits: Panel L2, #Panels, #Edges, Rot L2, Transl L2 and stitch
+//! For the seen and unseen test splits: Panel L2 (centred, and "placed": uncentred, where the
+//! panels sit in 3D), #Panels (the right slot set), #Edges, Rot L2, Transl L2 and stitch
 //! precision and recall, and the stitched edges' length mismatch (Seam: the worst stitch per
 //! pattern, mean; SeamMax; ≤1mm: patterns whose every stitch matches to 1 mm), with each
 //! garment's own panels prompted by text and by sketches of
 //! their outlines, outlines from the masks and from the learned head; with every slot prompted
 //! ("no instruction", the network alone deciding the panels); text prompts with learned outlines
 //! per garment type too; the no-instruction rows before their seams are trued too
-//! (`…/untrued`); and the personalization Panel IoU of the paper's 6 transfer cases before
+//! (`…/untrued`); the template-mean baseline beside them (`no_instruction/template_mean`: each
+//! slot's mean training panel placed where the network puts the slot's panel); and the personalization Panel IoU of the paper's 6 transfer cases before
 //! and after the prompt.
 
 use std::collections::BTreeMap;
@@ -29,9 +31,11 @@ use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::SeedableRng;
 use serde_json::{Value, json};
 use training::example_loader::{load_example, read_points, split_items};
+use training::scan_like::ScanLikeParams;
 
 use crate::evaluation::{Tally, TruthPanel, panel_iou};
 use crate::predictor_weights::load_predictor;
+use crate::template_mean::TemplateMeans;
 
 /// Arguments of `tailor eval`.
 #[derive(clap::Args)]
@@ -60,6 +64,11 @@ pub struct Args {
     /// `text/learned:<type>/<slot>` (the panel figures only: no stitches, #Panels meaningless).
     #[arg(long)]
     by_slot: bool,
+    /// Give the network scan-like clouds instead of the clean surface sample: arms lowered,
+    /// partly seen, holes, noise and strays as in training (`training::scan_like`, upright so
+    /// that the true placements hold), drawn from each garment's seed.
+    #[arg(long)]
+    scan_like: bool,
 }
 
 /// One test garment read from the dataset.
@@ -86,10 +95,26 @@ const TRANSFERS: [(&str, &str); 6] = [
 /// with `--by-slot` per type and slot.
 const BY_TYPE_KEY: &str = "text/learned";
 
+/// The outline source of the baseline row: each slot's mean training panel, placed by the
+/// network (see [`TemplateMeans`]).
+const TEMPLATE_MEAN_KEY: &str = "template_mean";
+
+/// Mixed into each garment's seed for its scan-like cloud, so that it differs from the
+/// garment's sketches' draws.
+const SCAN_LIKE_SEED: u64 = 0x5CA4_11CE;
+
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
     let predictor = load_predictor(Some(&args.weights))?;
     let config = predictor.config().clone();
+    let means = match TemplateMeans::from_training(&args.data) {
+        Ok(means) if !means.is_empty() => Some(means),
+        Ok(_) => None,
+        Err(e) => {
+            eprintln!("no template-mean row: the train split could not be read ({e:#})");
+            None
+        }
+    };
     let mut table = serde_json::Map::new();
     let mut items_by_type: BTreeMap<String, Vec<TestItem>> = BTreeMap::new();
     for split in &args.splits {
@@ -100,7 +125,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let bar = ProgressBar::new(dirs.len() as u64);
         let mut tallies: BTreeMap<String, Tally> = BTreeMap::new();
         for dir in &dirs {
-            let item = read_item(dir, &config)?;
+            let item = read_item(dir, &config, args.scan_like)?;
             let recognized = block_on(predictor.recognize(&item.cloud, no_pause))?;
             let prompts = [
                 ("text", Prompt::text(&to_array(&item.presence))),
@@ -115,6 +140,20 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 ] {
                     let pattern = prediction_to_pattern(prediction.clone(), prompt, source);
                     let key = format!("{name}/{source_name}");
+                    if *name == "no_instruction"
+                        && source == OutlineSource::Learned
+                        && let Some(means) = &means
+                    {
+                        tallies
+                            .entry(format!("{name}/{TEMPLATE_MEAN_KEY}"))
+                            .or_default()
+                            .add(
+                                &means.applied_to(&pattern),
+                                source,
+                                &item.truth,
+                                &item.stitches,
+                            );
+                    }
                     if *name == "no_instruction" {
                         let untrued =
                             prediction_to_untrued_pattern(prediction.clone(), prompt, source);
@@ -215,7 +254,11 @@ fn sketch_prompt(item: &TestItem) -> Prompt {
 
 /// Reads a test garment: its cloud in cm, its ground-truth panels by slot, its stitches as the
 /// network's flat edge indices, and a seeded sketch of each panel.
-fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Result<TestItem> {
+fn read_item(
+    dir: &Path,
+    config: &model::network::PersonalTailorConfig,
+    scan_like: bool,
+) -> Result<TestItem> {
     let example = load_example(dir, config)?;
     let points_file = read_points(dir)?;
     let meta: Value = serde_json::from_str(&fs::read_to_string(dir.join("meta.json"))?)?;
@@ -255,14 +298,21 @@ fn read_item(dir: &Path, config: &model::network::PersonalTailorConfig) -> Resul
             strokes_from_polyline(&jitter_polyline(&polyline, &mut random))
         })
         .collect();
+    let mut cloud: Vec<[f32; 3]> = points_file
+        .cloud
+        .points
+        .iter()
+        .map(|p| p.to_array())
+        .collect();
+    if scan_like {
+        let params = ScanLikeParams::default().upright();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ SCAN_LIKE_SEED);
+        cloud =
+            training::scan_like::scan_like(&cloud, &points_file.slots, &params, &mut rng).points;
+    }
     Ok(TestItem {
         garment_type: meta["type"].as_str().unwrap_or_default().to_string(),
-        cloud: points_file
-            .cloud
-            .points
-            .iter()
-            .map(|p| p.to_array())
-            .collect(),
+        cloud,
         truth,
         presence: example.presence.clone(),
         stitches: example.outline.map(|o| o.stitches).unwrap_or_default(),
@@ -319,10 +369,11 @@ fn personalize(
 fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
     println!("\n{split}");
     println!(
-        "{:38} {:>6} {:>9} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6}",
+        "{:38} {:>6} {:>9} {:>8} {:>8} {:>8} {:>7} {:>9} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6}",
         "prompt/outline",
         "n",
         "PanelL2",
+        "placed",
         "#Panels",
         "#Edges",
         "RotL2",
@@ -337,9 +388,10 @@ fn print_split(split: &str, summaries: &serde_json::Map<String, Value>) {
     for (key, s) in summaries {
         let f = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
         println!(
-            "{key:38} {:>6} {:>9.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}% {:>7.2} {:>7.2} {:>5.0}%",
+            "{key:38} {:>6} {:>9.2} {:>8.2} {:>7.1}% {:>7.1}% {:>7.3} {:>9.2} {:>6.1}% {:>6.1}% {:>6.1}% {:>7.2} {:>7.2} {:>5.0}%",
             s["patterns"],
             f("panel_l2_cm"),
+            f("placed_panel_l2_cm"),
             f("panels_pct"),
             f("edges_pct"),
             f("rotation_l2"),

@@ -20,6 +20,7 @@ use model::network::{PersonalTailor, PersonalTailorConfig};
 use model::weights::{WeightPrecision, load_weights, weights_to_bytes};
 use serde::{Deserialize, Serialize};
 use training::prompt_mixing::PromptMixing;
+use training::scan_like::ScanLikeParams;
 use training::train_step::{
     LossReport, LossWeights, TrainingConfig, adam, compute_losses, train_step,
 };
@@ -80,6 +81,10 @@ pub struct Args {
     /// the whole top taken off, or put on from another garment (see `training::transplant`).
     #[arg(long, default_value_t = 0.0)]
     transplant_share: f32,
+    /// Share of training examples whose cloud is made like a user's scan first: arms lowered,
+    /// turned and tilted a little, partly seen, holes, noise (see `training::scan_like`).
+    #[arg(long, default_value_t = 0.0)]
+    scan_like_share: f32,
     /// Write f32 weights instead of f16.
     #[arg(long)]
     full_precision: bool,
@@ -141,7 +146,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
     for more in &args.data[1..] {
         train = train.pooled_with(TrainingSet::load(more, "train", &config)?);
     }
-    let train = train.with_transplant_share(args.transplant_share);
+    let train = train
+        .with_transplant_share(args.transplant_share)
+        .with_scan_like(args.scan_like_share, ScanLikeParams::default());
     let valid = TrainingSet::load(&args.data[0], "valid", &config)?;
     if train.examples.is_empty() {
         bail!("the train split of {} is empty", args.data[0].display());
@@ -401,6 +408,7 @@ fn finish(
             "init": args.init,
             "auto_share": args.auto_share,
             "transplant_share": args.transplant_share,
+            "scan_like_share": args.scan_like_share,
             "training_seconds": state.seconds,
             "seconds_per_step": state.seconds / state.step.max(1) as f64,
             "weights_bytes": weights.len(),
