@@ -111,6 +111,32 @@ fn a_tiny_run_trains_resumes_and_evaluates() {
     ] {
         assert_eq!(table["train"][key]["patterns"], 2, "{key}: {table}");
     }
+    // Scan-like input, and the template-mean row beside the network's (the fixture's train
+    // split gives the means).
+    let scan_like = dir.join("eval_scan_like.json");
+    check(&tailor(&[
+        "eval",
+        "--data",
+        data.to_str().unwrap(),
+        "--weights",
+        weights.to_str().unwrap(),
+        "--splits",
+        "train",
+        "--scan-like",
+        "--json",
+        scan_like.to_str().unwrap(),
+    ]));
+    let scan_like: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&scan_like).unwrap()).unwrap();
+    let rows = &scan_like["train"];
+    assert_eq!(
+        rows["no_instruction/template_mean"]["patterns"], 2,
+        "{rows}"
+    );
+    for key in ["no_instruction/learned", "no_instruction/template_mean"] {
+        let placed = rows[key]["placed_panel_l2_cm"].as_f64().unwrap_or(f64::NAN);
+        assert!(placed.is_finite() && placed >= 0.0, "{key}: {placed}");
+    }
     // Another seed must not resume this run's checkpoint.
     let other = train_with(&["--steps", "6"]);
     assert!(!other.status.success());

@@ -296,6 +296,52 @@ mod tests {
     }
 
     #[test]
+    fn a_scan_like_draw_is_recentred_and_its_targets_move_with_it() {
+        let config = PersonalTailorConfig::tiny();
+        let example = synthetic_examples(&config, 1, 5).remove(0);
+        let origins = PointOrigins {
+            centre: [0.0; 3],
+            slots: vec![0; example.points.len() / 3],
+        };
+        let upright = ScanLikeParams {
+            one_sided_share: 1.0,
+            ..ScanLikeParams::default().upright()
+        };
+        let set = TrainingSet {
+            examples: vec![example.clone()],
+            origins: vec![origins.clone()],
+            transplant_share: 0.0,
+            scan_like: (1.0, upright),
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(8);
+        let drawn = set.scan_like_draw(example.clone(), Some(&origins), &mut rng);
+        assert_eq!(drawn.points.len(), example.points.len());
+        assert_ne!(drawn.points, example.points);
+        let n = (drawn.points.len() / 3) as f32;
+        for axis in 0..3 {
+            let mean: f32 = drawn.points.iter().skip(axis).step_by(3).sum::<f32>() / n;
+            assert!(mean.abs() < 1e-4, "centred on its own centroid: {mean}");
+        }
+        // Upright, every target moves by the same shift, the centroid's.
+        let shift: Vec<f32> = (0..3)
+            .map(|a| drawn.translations[a] - example.translations[a])
+            .collect();
+        assert!(
+            shift.iter().any(|s| s.abs() > 1e-3),
+            "one side seen moves the centroid"
+        );
+        for (k, (d, e)) in drawn
+            .translations
+            .iter()
+            .zip(&example.translations)
+            .enumerate()
+        {
+            assert!((d - e - shift[k % 3]).abs() < 1e-5);
+        }
+        assert_eq!(drawn.rotations.len(), example.rotations.len());
+    }
+
+    #[test]
     fn subsets_are_distinct_points_of_the_cloud() {
         let points: Vec<f32> = (0..300).map(|v| v as f32).collect();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
