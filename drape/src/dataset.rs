@@ -13,7 +13,9 @@
 //! - `<type>/<index:05>/meta.json`: written last, so its presence marks the item done: whether
 //!   it was accepted, the seed and attempt used, the panels and their class slots, the quality
 //!   figures and every rejected attempt with its reasons.
-//! - `splits/{train,valid,test_seen,test_unseen}.txt`: accepted item folders, one per line.
+//! - `splits/{train,valid,test_seen,valid_unseen,test_unseen}.txt`: accepted item folders, one
+//!   per line. Seen types split 80/10/10 into train, valid and test_seen; unseen types, never
+//!   trained on, 30/70 into valid_unseen (for choosing recipes and checkpoints) and test_unseen.
 //! - `stats.json`: per type, items, attempts, rejections by reason and the share of points the
 //!   scans keep; `stats.log`: the run's time and throughput.
 //!
@@ -104,7 +106,9 @@ pub enum Split {
     Valid,
     /// Test items of seen types (10%).
     TestSeen,
-    /// Every item of an unseen type.
+    /// Validation items of unseen types (30%): other designs of the types training never sees.
+    ValidUnseen,
+    /// Test items of unseen types (70%).
     TestUnseen,
 }
 
@@ -115,6 +119,7 @@ impl Split {
             Split::Train => "train",
             Split::Valid => "valid",
             Split::TestSeen => "test_seen",
+            Split::ValidUnseen => "valid_unseen",
             Split::TestUnseen => "test_unseen",
         }
     }
@@ -138,10 +143,15 @@ pub fn item_seed(seed: u64, garment_type: &str, index: usize, attempt: u32) -> u
 
 /// The split of item `index` of `garment_type`.
 pub fn split_of(seed: u64, garment_type: &str, index: usize) -> Split {
+    let draw = item_seed(seed, garment_type, index, u32::MAX) % 10;
     if !templates::SEEN_TYPES.contains(&garment_type) {
-        return Split::TestUnseen;
+        return if draw < 3 {
+            Split::ValidUnseen
+        } else {
+            Split::TestUnseen
+        };
     }
-    match item_seed(seed, garment_type, index, u32::MAX) % 10 {
+    match draw {
         0 => Split::Valid,
         1 => Split::TestSeen,
         _ => Split::Train,
@@ -163,8 +173,14 @@ pub fn generate_item(
     let dir = cfg.out.join(item_dir(garment_type, index));
     let meta_path = dir.join("meta.json");
     if let Ok(text) = fs::read_to_string(&meta_path)
-        && let Ok(meta) = serde_json::from_str::<Value>(&text)
+        && let Ok(mut meta) = serde_json::from_str::<Value>(&text)
     {
+        // An item made before the unseen types had a validation split gets its split now.
+        let split = split_of(cfg.seed, garment_type, index).name();
+        if meta["split"] != split {
+            meta["split"] = json!(split);
+            fs::write(&meta_path, serde_json::to_string_pretty(&meta)?)?;
+        }
         return Ok(with_drape_times(meta, &dir));
     }
     let template = templates::template(garment_type).ok_or_else(|| {
@@ -394,7 +410,7 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
     fs::write(
         cfg.out.join("manifest.json"),
         serde_json::to_string_pretty(&json!({
-            "format_version": 2, "seed": cfg.seed, "per_type": cfg.per_type, "per_unseen": cfg.items_of_type("dress"), "types": cfg.types,
+            "format_version": 3, "seed": cfg.seed, "per_type": cfg.per_type, "per_unseen": cfg.items_of_type("dress"), "types": cfg.types,
             "points": cfg.points, "attempts": cfg.attempts, "body": cfg.pose.name(),
             "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_elevation_deg": cfg.scan.elevation,
             "scan_max_incidence_deg": cfg.scan.max_incidence, "scan_noise_cm": cfg.scan.noise,
@@ -441,6 +457,7 @@ fn write_splits(out: &Path, metas: &[Value]) -> io::Result<()> {
         Split::Train,
         Split::Valid,
         Split::TestSeen,
+        Split::ValidUnseen,
         Split::TestUnseen,
     ] {
         lists.insert(s.name(), Vec::new());
@@ -535,7 +552,14 @@ mod tests {
 
     #[test]
     fn splits_follow_the_protocol() {
-        assert!((0..50).all(|i| split_of(7, "dress", i) == Split::TestUnseen));
+        let unseen: Vec<Split> = (0..1000).map(|i| split_of(7, "dress", i)).collect();
+        assert!(
+            unseen
+                .iter()
+                .all(|&s| s == Split::ValidUnseen || s == Split::TestUnseen)
+        );
+        let valid_unseen = unseen.iter().filter(|&&s| s == Split::ValidUnseen).count();
+        assert!((valid_unseen as f32 / 1000.0 - 0.3).abs() < 0.04);
         let splits: Vec<Split> = (0..1000).map(|i| split_of(7, "tee", i)).collect();
         let share = |s: Split| splits.iter().filter(|&&x| x == s).count() as f32 / 1000.0;
         assert!((share(Split::Train) - 0.8).abs() < 0.04);
