@@ -16,6 +16,8 @@
 use crate::batch::{ExampleOutline, TrainingExample};
 use model::SLOT_COUNT;
 use model::unit_frame::FRAME_SCALE_CM;
+use pattern::garment_sets::{SlotSet, template_slot_set};
+use pattern::templates::SEEN_TYPES;
 
 /// Where an example's cloud sits in scan coordinates and which slot each point belongs to.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,27 +67,76 @@ pub const PART_GROUPS: [PartGroup; 3] = [
 impl PartGroup {
     /// Whether `example` has any of the group's panels.
     pub fn worn_by(&self, example: &TrainingExample) -> bool {
-        self.slots.iter().any(|&s| example.presence[s])
+        self.worn_in(&example.presence)
     }
 
     /// Whether `example` lacks the group and has a slot that can wear it.
     pub fn fits(&self, example: &TrainingExample) -> bool {
-        !self.worn_by(example) && self.has_host(example)
+        self.fits_in(&example.presence)
     }
 
     /// Whether `example` wears the group and keeps a slot that wore it once it is taken off
     /// (a tee can lose its sleeves, but not its whole top).
     pub fn removable_from(&self, example: &TrainingExample) -> bool {
-        self.worn_by(example) && self.has_host(example)
+        self.removable_in(&example.presence)
     }
 
-    fn has_host(&self, example: &TrainingExample) -> bool {
-        self.hosts.iter().any(|&s| example.presence[s])
+    fn worn_in(&self, presence: &[bool]) -> bool {
+        self.slots.iter().any(|&s| presence[s])
+    }
+
+    fn fits_in(&self, presence: &[bool]) -> bool {
+        !self.worn_in(presence) && self.hosted_in(presence)
+    }
+
+    fn removable_in(&self, presence: &[bool]) -> bool {
+        self.worn_in(presence) && self.hosted_in(presence)
+    }
+
+    fn hosted_in(&self, presence: &[bool]) -> bool {
+        self.hosts.iter().any(|&s| presence[s])
     }
 
     fn holds(&self, slot: usize) -> bool {
         self.slots.contains(&slot)
     }
+}
+
+/// Every slot set one transplant makes from garments whose slot sets are `sets` (the training
+/// types'): each with a part group taken off, or with another's put on, as
+/// [`crate::training_set::TrainingSet`] draws them. A slot set neither in `sets` nor here is one
+/// that training never shows the network.
+pub fn transplanted_slot_sets(sets: &[SlotSet]) -> Vec<SlotSet> {
+    let mut made = Vec::new();
+    for group in &PART_GROUPS {
+        for set in sets {
+            if group.removable_in(set) {
+                made.push(std::array::from_fn(|s| set[s] && !group.holds(s)));
+            }
+            if !group.fits_in(set) {
+                continue;
+            }
+            for donor in sets.iter().filter(|d| group.worn_in(&d[..])) {
+                made.push(std::array::from_fn(|s| {
+                    if group.holds(s) { donor[s] } else { set[s] }
+                }));
+            }
+        }
+    }
+    made.sort();
+    made.dedup();
+    made
+}
+
+/// Whether training shows the network garment type `name`'s slot set: a seen type has it, or
+/// one transplant of the seen types' garments builds it; `None` for an unknown type.
+pub fn built_by_training(name: &str) -> Option<bool> {
+    let set = template_slot_set(name)?;
+    let seen: Vec<SlotSet> = SEEN_TYPES
+        .iter()
+        .filter_map(|t| template_slot_set(t))
+        .collect();
+    Some(seen.contains(&set) || transplanted_slot_sets(&seen).contains(&set))
 }
 
 /// One garment's share of a transplant: the slots taken from it.
@@ -371,5 +422,40 @@ mod tests {
             stitches.contains(&(3 * per_slot, 0)),
             "the tee's sleeve seam comes along"
         );
+    }
+
+    fn slot_set(slots: &[usize]) -> SlotSet {
+        std::array::from_fn(|s| slots.contains(&s))
+    }
+
+    #[test]
+    fn one_transplant_of_a_tee_and_a_dress_makes_three_new_slot_sets() {
+        let tee = slot_set(&[0, 2, 3, 4, 5, 6]);
+        let dress = slot_set(&[0, 2, 9, 10]);
+        let made = transplanted_slot_sets(&[tee, dress]);
+        // The tee without its sleeves; the dress with the tee's sleeves; the dress's skirt
+        // without its top. No waistband is worn, and the tee has nothing to keep without its top.
+        let mut expected = vec![
+            slot_set(&[0, 2]),
+            slot_set(&[0, 2, 3, 4, 5, 6, 9, 10]),
+            slot_set(&[9, 10]),
+        ];
+        expected.sort();
+        assert_eq!(made, expected);
+    }
+
+    #[test]
+    fn training_builds_every_unseen_type_but_the_hooded_tee() {
+        let built: Vec<&str> = pattern::templates::UNSEEN_TYPES
+            .iter()
+            .copied()
+            .filter(|t| built_by_training(t) == Some(true))
+            .collect();
+        // The hood moves only with a whole top, which only a lower body can wear, so a tee's
+        // bodice and sleeves never meet a hood.
+        assert_eq!(built.len(), 6, "{built:?}");
+        assert_eq!(built_by_training("tee_hood"), Some(false));
+        assert_eq!(built_by_training("tee"), Some(true));
+        assert_eq!(built_by_training("no_such_type"), None);
     }
 }
