@@ -1,6 +1,7 @@
 //! `tailor`: the native command-line tool for batch and data work on sewing patterns.
 
 mod commands;
+mod drape_back;
 mod evaluation;
 mod loss_plot;
 mod peak_memory;

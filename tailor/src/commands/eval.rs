@@ -9,7 +9,11 @@
 //! ("no instruction", the network alone deciding the panels); text prompts with learned outlines
 //! per garment type too; the no-instruction rows before their seams are trued too
 //! (`…/untrued`); the template-mean baseline beside them (`no_instruction/template_mean`: each
-//! slot's mean training panel placed where the network puts the slot's panel); and the personalization Panel IoU of the paper's 6 transfer cases before
+//! slot's mean training panel placed where the network puts the slot's panel); the unseen
+//! garments' no-instruction row apart for the types whose slot sets transplants build and for
+//! the one(s) nothing in training builds (`…:built_by_transplant`, `…:not_built_by_training`);
+//! with `--drape-back`, each no-instruction prediction sewn and draped back and its Chamfer
+//! distance to the input (see [`crate::drape_back`]); and the personalization Panel IoU of the paper's 6 transfer cases before
 //! and after the prompt.
 
 use std::collections::BTreeMap;
@@ -22,7 +26,7 @@ use futures_executor::block_on;
 use indicatif::ProgressBar;
 use model::inference::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
-use pattern::Pattern;
+use pattern::templates::UNSEEN_TYPES;
 use predict::{
     OutlineSource, PatternPredictor, PredictedPattern, RecognizedScan, no_pause,
     prediction_to_pattern, prediction_to_untrued_pattern,
@@ -32,8 +36,10 @@ use rand_chacha::rand_core::SeedableRng;
 use serde_json::{Value, json};
 use training::example_loader::{load_example, read_points, split_items};
 use training::scan_like::ScanLikeParams;
+use training::transplant::built_by_training;
 
-use crate::evaluation::{Tally, TruthPanel, panel_iou};
+use crate::drape_back::{DrapeBack, drape_back, median};
+use crate::evaluation::{GarmentTruth, Tally, TruthPanel, panel_iou, read_truth};
 use crate::predictor_weights::load_predictor;
 use crate::template_mean::TemplateMeans;
 
@@ -69,6 +75,11 @@ pub struct Args {
     /// that the true placements hold), drawn from each garment's seed.
     #[arg(long)]
     scan_like: bool,
+    /// Drape back each garment's no-instruction prediction (learned outlines) on its T-pose
+    /// body and give the symmetric Chamfer distance (cm) to the cloud the network was given:
+    /// per split, `drape_back` in the JSON (median, mean, how many draped and passed).
+    #[arg(long)]
+    drape_back: bool,
 }
 
 /// One test garment read from the dataset.
@@ -94,6 +105,10 @@ const TRANSFERS: [(&str, &str); 6] = [
 /// The prompt and outline source also tallied per garment type, as `text/learned:<type>`, and
 /// with `--by-slot` per type and slot.
 const BY_TYPE_KEY: &str = "text/learned";
+
+/// The app's own row: no instruction, learned outlines; for the unseen types also tallied as
+/// `…:built_by_transplant` and `…:not_built_by_training` (see [`training_reach_row`]).
+const NO_INSTRUCTION_KEY: &str = "no_instruction/learned";
 
 /// The outline source of the baseline row: each slot's mean training panel, placed by the
 /// network (see [`TemplateMeans`]).
@@ -124,6 +139,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
         let bar = ProgressBar::new(dirs.len() as u64);
         let mut tallies: BTreeMap<String, Tally> = BTreeMap::new();
+        let mut drapes = DrapeBackTally::default();
         for dir in &dirs {
             let item = read_item(dir, &config, args.scan_like)?;
             let recognized = block_on(predictor.recognize(&item.cloud, no_pause))?;
@@ -164,6 +180,19 @@ pub fn run(args: Args) -> Result<ExitCode> {
                             &item.stitches,
                         );
                     }
+                    if key == NO_INSTRUCTION_KEY && args.drape_back {
+                        drapes.add(drape_back(&pattern.pattern, &item.cloud));
+                    }
+                    if key == NO_INSTRUCTION_KEY
+                        && let Some(row) = training_reach_row(&item.garment_type)
+                    {
+                        tallies.entry(format!("{key}:{row}")).or_default().add(
+                            &pattern,
+                            source,
+                            &item.truth,
+                            &item.stitches,
+                        );
+                    }
                     if key == BY_TYPE_KEY {
                         let mut tally =
                             |name: String, truth: &[TruthPanel], stitches: &[(usize, usize)]| {
@@ -199,7 +228,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             bar.inc(1);
         }
         bar.finish_and_clear();
-        let summaries: serde_json::Map<String, Value> = tallies
+        let mut summaries: serde_json::Map<String, Value> = tallies
             .iter()
             .map(|(k, t)| {
                 (
@@ -209,8 +238,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
             })
             .collect();
         print_split(split, &summaries);
+        if args.drape_back {
+            let figures = drapes.summary();
+            println!("drape-back of {NO_INSTRUCTION_KEY}: {}", drapes.describe());
+            summaries.insert("drape_back".into(), figures);
+        }
         table.insert(split.clone(), Value::Object(summaries));
     }
+    table.insert("unseen_built_by_transplant".into(), training_reach());
     let personalization = personalize(&predictor, &items_by_type, args.baseline)?;
     print_personalization(&personalization);
     table.insert("personalization".into(), personalization);
@@ -219,6 +254,86 @@ pub fn run(args: Args) -> Result<ExitCode> {
             .with_context(|| format!("writing {}", path.display()))?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The drape-back figures of one split: each garment's Chamfer distance, and the drapes that
+/// failed their checks or could not be sewn.
+#[derive(Default)]
+struct DrapeBackTally {
+    chamfers_cm: Vec<f64>,
+    failed_checks: usize,
+    not_sewn: usize,
+}
+
+impl DrapeBackTally {
+    /// Adds one garment's drape-back.
+    fn add(&mut self, back: Result<DrapeBack>) {
+        match back {
+            Ok(back) => {
+                self.chamfers_cm.extend(back.chamfer_cm);
+                self.failed_checks += usize::from(!back.passed);
+            }
+            Err(_) => self.not_sewn += 1,
+        }
+    }
+
+    /// The JSON figures: median and mean Chamfer distance (cm), garments draped, drapes that
+    /// failed the simulator's checks, predictions that could not be sewn.
+    fn summary(&self) -> Value {
+        let n = self.chamfers_cm.len();
+        json!({
+            "median_chamfer_cm": median(&self.chamfers_cm),
+            "mean_chamfer_cm": (n > 0).then(|| self.chamfers_cm.iter().sum::<f64>() / n as f64),
+            "draped": n,
+            "failed_checks": self.failed_checks,
+            "not_sewn": self.not_sewn,
+        })
+    }
+
+    /// One line for the terminal.
+    fn describe(&self) -> String {
+        let median = median(&self.chamfers_cm).map_or("none".into(), |m| format!("{m:.2} cm"));
+        format!(
+            "median Chamfer distance {median} over {} garments ({} failed the drape checks, {} could not be sewn)",
+            self.chamfers_cm.len(),
+            self.failed_checks,
+            self.not_sewn
+        )
+    }
+}
+
+/// The row an unseen type's garments are tallied in besides their split's: whether one part
+/// transplant of the seen types' garments builds its slot set (`training::transplant`), so that
+/// training shows the network its panel set, or nothing does; `None` for a seen type.
+fn training_reach_row(garment_type: &str) -> Option<&'static str> {
+    if !UNSEEN_TYPES.contains(&garment_type) {
+        return None;
+    }
+    Some(match built_by_training(garment_type)? {
+        true => "built_by_transplant",
+        false => "not_built_by_training",
+    })
+}
+
+/// Which unseen types' slot sets training builds by transplants, printed and kept in the JSON.
+fn training_reach() -> Value {
+    let reach: serde_json::Map<String, Value> = UNSEEN_TYPES
+        .iter()
+        .map(|t| (t.to_string(), json!(built_by_training(t).unwrap_or(false))))
+        .collect();
+    let list = |built: bool| -> Vec<&str> {
+        UNSEEN_TYPES
+            .iter()
+            .copied()
+            .filter(|t| built_by_training(t) == Some(built))
+            .collect()
+    };
+    println!(
+        "\nunseen types whose slot sets training builds by transplants: {}; not built: {}",
+        list(true).join(", "),
+        list(false).join(", ")
+    );
+    Value::Object(reach)
 }
 
 /// The prompt of a prediction without instruction: the voted slots asked for, or every slot
@@ -261,30 +376,13 @@ fn read_item(
 ) -> Result<TestItem> {
     let example = load_example(dir, config)?;
     let points_file = read_points(dir)?;
-    let meta: Value = serde_json::from_str(&fs::read_to_string(dir.join("meta.json"))?)?;
-    let pattern = Pattern::from_json(&fs::read_to_string(dir.join("pattern.json"))?)
-        .with_context(|| format!("{}: bad pattern.json", dir.display()))?;
-    let names: Vec<&str> = meta["panels"]
-        .as_array()
-        .map(|a| a.iter().filter_map(Value::as_str).collect())
-        .unwrap_or_default();
-    let slots: Vec<Option<usize>> = meta["slots"]
-        .as_array()
-        .map(|a| a.iter().map(|s| s.as_u64().map(|v| v as usize)).collect())
-        .unwrap_or_default();
-    let mut truth: Vec<TruthPanel> = Vec::new();
-    for (name, slot) in names.iter().zip(&slots) {
-        if let (Some(slot), Some(panel)) = (slot, pattern.panels.get(*name))
-            && !truth.iter().any(|t| t.slot == *slot)
-        {
-            truth.push(TruthPanel {
-                slot: *slot,
-                panel: panel.clone(),
-            });
-        }
-    }
+    let GarmentTruth {
+        garment_type,
+        panels: truth,
+        seed,
+        ..
+    } = read_truth(dir)?;
     let outline = example.outline.as_ref();
-    let seed = meta["seed"].as_u64().unwrap_or(0);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut random = || training::training_set::uniform(&mut rng);
     let sketches = (0..model::SLOT_COUNT)
@@ -311,7 +409,7 @@ fn read_item(
             training::scan_like::scan_like(&cloud, &points_file.slots, &params, &mut rng).points;
     }
     Ok(TestItem {
-        garment_type: meta["type"].as_str().unwrap_or_default().to_string(),
+        garment_type,
         cloud,
         truth,
         presence: example.presence.clone(),

@@ -17,10 +17,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use drape::body::{BodyPose, body_for};
 use drape::cloth::Cloth;
-use drape::cloud::{sample_surface, symmetric_chamfer};
-use drape::drape::{DrapeParams, drape};
 use drape::render::render_views;
 use drape::{TriMesh, Vec3};
 use predict::{SAMPLING_SEED, scan_cloud};
@@ -28,10 +25,8 @@ use scan_import::{FrameChoice, ScanMesh, read_scan_as};
 
 use super::predict::predict_mesh;
 use super::predict_batch::{batch_scans, csv_field};
+use crate::drape_back::{drape_back, median};
 use crate::predictor_weights::load_predictor;
-
-/// Points of each cloud that the Chamfer distance compares.
-const CHAMFER_POINTS: usize = 2048;
 
 /// Pixels a side of each view in the pictures.
 const VIEW_PIXELS: u32 = 300;
@@ -102,8 +97,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     }
     let csv_path = args.out.join("wild.csv");
     std::fs::write(&csv_path, csv).with_context(|| format!("writing {}", csv_path.display()))?;
-    chamfers.sort_by(f64::total_cmp);
-    match chamfers.get(chamfers.len() / 2) {
+    match median(&chamfers) {
         Some(median) => println!(
             "{} of {} files draped back; median Chamfer distance {median:.2} cm",
             chamfers.len(),
@@ -132,14 +126,14 @@ fn check_file(predictor: &predict::PatternPredictor, file: &Path, png: &Path) ->
         drape_passed: None,
         error: String::new(),
     };
-    if let Err(error) = drape_back(predictor, file, png, &mut row) {
+    if let Err(error) = read_predict_drape(predictor, file, png, &mut row) {
         row.error = format!("{error:#}");
     }
     row
 }
 
 /// The steps for one file, filling `row` as they go.
-fn drape_back(
+fn read_predict_drape(
     predictor: &predict::PatternPredictor,
     file: &Path,
     png: &Path,
@@ -150,20 +144,11 @@ fn drape_back(
     row.frame = mesh.frame.describe();
     let predicted = predict_mesh(predictor, &mesh, SAMPLING_SEED, None, &[])?.predicted;
     row.kinds = panel_kinds(predicted.panel_slots.iter().map(|(name, _)| name.as_str()));
-    let pattern = &predicted.pattern;
-    let body = body_for(pattern, BodyPose::TPose);
-    let draped = drape(pattern, body, &DrapeParams::default()).context("sewing the prediction")?;
-    row.drape_passed = Some(draped.accepted());
-    let scan: Vec<Vec3> = scan_cloud(&mesh, SAMPLING_SEED)
-        .iter()
-        .step_by((predict::SCAN_POINTS / CHAMFER_POINTS).max(1))
-        .map(|p| Vec3::new(p[0], p[1], p[2]))
-        .collect();
-    let drape_cloud = sample_surface(&draped.cloth, CHAMFER_POINTS, SAMPLING_SEED).points;
-    let offset = centroid(&drape_cloud) - centroid(&scan);
-    let moved: Vec<Vec3> = scan.iter().map(|p| *p + offset).collect();
-    row.chamfer_cm = symmetric_chamfer(&moved, &drape_cloud);
-    side_by_side(&mesh, &body.mesh, &draped.cloth)
+    let cloud = scan_cloud(&mesh, SAMPLING_SEED);
+    let back = drape_back(&predicted.pattern, &cloud)?;
+    row.drape_passed = Some(back.passed);
+    row.chamfer_cm = back.chamfer_cm;
+    side_by_side(&mesh, &back.body.mesh, &back.cloth)
         .save(png)
         .with_context(|| format!("writing {}", png.display()))?;
     Ok(())
@@ -184,12 +169,6 @@ fn panel_kinds<'a>(names: impl Iterator<Item = &'a str>) -> String {
     } else {
         kinds.join(" ")
     }
-}
-
-/// The mean of `points` (the origin for none).
-fn centroid(points: &[Vec3]) -> Vec3 {
-    let sum = points.iter().fold(Vec3::new(0.0, 0.0, 0.0), |s, p| s + *p);
-    sum * (1.0 / points.len().max(1) as f32)
 }
 
 /// The scan (front and side, in one grey) beside the draped prediction on the body.
@@ -235,11 +214,5 @@ mod tests {
         ];
         assert_eq!(panel_kinds(names.into_iter()), "top sleeve skirt");
         assert_eq!(panel_kinds(std::iter::empty()), "no panels");
-    }
-
-    #[test]
-    fn the_centroid_is_the_mean_point() {
-        let points = [Vec3::new(0.0, 0.0, 0.0), Vec3::new(2.0, 4.0, -6.0)];
-        assert_eq!(centroid(&points), Vec3::new(1.0, 2.0, -3.0));
     }
 }
