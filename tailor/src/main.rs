@@ -38,6 +38,9 @@ enum Command {
     Train(commands::train::Args),
     /// Evaluate trained weights on the test splits of a dataset.
     Eval(commands::eval::Args),
+    /// Measure how the frame a garment's file is given in (units, up axis, yaw) changes its
+    /// prediction.
+    Frames(commands::frames::Args),
     /// Store trained weights with their matrices in 8 bits (a third of the f16 file).
     Quantize(commands::quantize::Args),
     /// Predict the sewing pattern of a garment scan, optionally personalized by a prompt.
@@ -58,6 +61,7 @@ fn main() -> ExitCode {
         Command::Drape(args) => commands::drape::run(args),
         Command::Datagen(args) => commands::datagen::run(args),
         Command::Train(args) => commands::train::run(args),
+        Command::Frames(args) => commands::frames::run(args),
         Command::Quantize(args) => commands::quantize::run(args),
         Command::Eval(args) => commands::eval::run(args),
         Command::Predict(args) => commands::predict::run(args),

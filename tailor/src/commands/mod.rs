@@ -3,6 +3,7 @@
 pub mod datagen;
 pub mod drape;
 pub mod eval;
+pub mod frames;
 pub mod merge;
 pub mod predict;
 pub mod predict_batch;

@@ -1,0 +1,108 @@
+//! `tailor frames` and `tailor eval --drape-back` with the committed weights, on the training
+//! crate's two-garment fixture dataset (a tee and a two-panel skirt).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::{scratch, tailor_ok};
+use serde_json::Value;
+
+/// The fixture's two garments, both in `split`.
+fn fixture(dir: &Path, split: &str) -> PathBuf {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../training/tests/fixtures/dataset");
+    let data = dir.join("dataset");
+    for item in ["tee/00000", "skirt_2_panels/00000"] {
+        std::fs::create_dir_all(data.join(item)).unwrap();
+        for file in ["points.bin", "masks.bin", "meta.json", "pattern.json"] {
+            std::fs::copy(source.join(item).join(file), data.join(item).join(file)).unwrap();
+        }
+    }
+    std::fs::create_dir_all(data.join("splits")).unwrap();
+    std::fs::write(
+        data.join(format!("splits/{split}.txt")),
+        "tee/00000\nskirt_2_panels/00000\n",
+    )
+    .unwrap();
+    data
+}
+
+fn read_json(path: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn a_garment_written_in_centimetres_or_millimetres_predicts_as_in_metres() {
+    let dir = scratch("frames", "units");
+    let data = fixture(&dir, "valid");
+    let table = dir.join("frames.json");
+    let out = tailor_ok(&[
+        "frames",
+        "--data",
+        data.to_str().unwrap(),
+        "--splits",
+        "valid",
+        "--json",
+        table.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("read as: "), "{stdout}");
+    let variants = &read_json(&table)["variants"];
+    let canonical = &variants["m, Y up (canonical)"];
+    assert_eq!(canonical["garments"], 2, "{variants}");
+    assert_eq!(canonical["same_set_pct"], 100.0, "{variants}");
+    for unit in ["cm", "mm"] {
+        let row = &variants[unit];
+        assert_eq!(row["refused"], 0, "{unit}: {row}");
+        assert_eq!(row["same_set_pct"], 100.0, "{unit}: {row}");
+        // Only the scale differs, which the reader takes out: the clouds, and so the panels,
+        // are the canonical file's but for rounding.
+        let change = row["l2_change_max_cm"].as_f64().unwrap();
+        assert!(change < 0.1, "{unit}: {row}");
+        let frames = row["frames"].as_object().unwrap();
+        let unit_word = if unit == "cm" {
+            "centimetres"
+        } else {
+            "millimetres"
+        };
+        assert!(
+            frames.keys().all(|f| f.contains(unit_word)),
+            "{unit}: {frames:?}"
+        );
+    }
+    for row in variants.as_object().unwrap().values() {
+        assert_eq!(row["garments"], 2, "{row}");
+    }
+}
+
+#[test]
+fn eval_drapes_back_each_prediction_and_gives_its_chamfer_distance() {
+    let dir = scratch("frames", "drape_back");
+    let data = fixture(&dir, "test_seen");
+    let weights =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../public/weights/personaltailor.bpk");
+    let table = dir.join("eval.json");
+    let out = tailor_ok(&[
+        "eval",
+        "--data",
+        data.to_str().unwrap(),
+        "--weights",
+        weights.to_str().unwrap(),
+        "--splits",
+        "test_seen",
+        "--drape-back",
+        "--json",
+        table.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("median Chamfer distance"), "{stdout}");
+    let back = &read_json(&table)["test_seen"]["drape_back"];
+    let draped = back["draped"].as_u64().unwrap();
+    let not_sewn = back["not_sewn"].as_u64().unwrap();
+    assert_eq!(draped + not_sewn, 2, "{back}");
+    assert_eq!(draped, 2, "both predictions sew: {back}");
+    // The network's own tee and skirt, draped back, sit within a few centimetres of the
+    // clouds it was given; a pattern of the wrong garment is tens of centimetres off.
+    let median = back["median_chamfer_cm"].as_f64().unwrap();
+    assert!(median > 0.0 && median < 4.0, "{back}");
+}
