@@ -142,6 +142,36 @@ pub fn true_seams_holding(
     flat: &[usize],
 ) -> TruingReport {
     let original = pattern.clone();
+    let mut flat = flat.to_vec();
+    loop {
+        *pattern = original.clone();
+        let report = true_seams_once(pattern, mirror_pairs, held, &flat);
+        // A gathered stitch whose edges the truing of the seams around it brought within a
+        // gather's share is no longer gathered: it is trued with the rest, in a pass of its own.
+        let ungathered: Vec<usize> = stitch_mismatches(pattern, UNGATHERED_WITHIN_CM)
+            .into_iter()
+            .filter(|m| report.gathered.contains(&m.stitch) && !m.is_gathered())
+            .map(|m| m.stitch)
+            .collect();
+        if ungathered.is_empty() {
+            return report;
+        }
+        flat.extend(ungathered);
+    }
+}
+
+/// A gathered stitch whose edges end up within a gather's share and differ by more than this
+/// (cm) is trued after all, see [`true_seams_holding`].
+const UNGATHERED_WITHIN_CM: f64 = 0.01;
+
+/// One pass of [`true_seams_holding`] with the stitches of `flat` taken as flat.
+fn true_seams_once(
+    pattern: &mut Pattern,
+    mirror_pairs: &[(&str, &str)],
+    held: &[&str],
+    flat: &[usize],
+) -> TruingReport {
+    let original = pattern.clone();
     let (gathered, mut worst_first): (Vec<StitchMismatch>, Vec<StitchMismatch>) =
         stitch_mismatches(&original, f64::NEG_INFINITY)
             .into_iter()
