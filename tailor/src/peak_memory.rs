@@ -29,6 +29,12 @@ mod tests {
         let touched = vec![1u8; 64 << 20];
         let after = peak_resident_mb().unwrap();
         assert!(touched.iter().all(|&b| b == 1));
-        assert!(after >= before + 60.0, "{before} MB, then {after} MB");
+        // The 64 MiB are resident at once, on top of whatever else is; the peak before may
+        // have been reached by earlier tests of this process and freed since, so it is only
+        // a lower bound.
+        assert!(
+            after >= before && after >= 64.0,
+            "{before} MB, then {after} MB"
+        );
     }
 }
