@@ -449,32 +449,29 @@ mod tests {
         );
     }
 
+    /// A prediction of two panels in slots 0 and 2, a 10 cm square and a rectangle `width` cm
+    /// wide, their first (bottom) edges stitched.
+    fn sewn_to_a_10_cm_edge(width: f64) -> PredictedPattern {
+        let mut sewn = prediction(
+            vec![
+                ("a", 0, rectangle(10.0, 10.0, [0.0; 3])),
+                ("b", 2, rectangle(width, 10.0, [0.0; 3])),
+            ],
+            &[],
+        );
+        sewn.pattern.stitches.push(Stitch {
+            sides: [StitchSide::new("a", 0), StitchSide::new("b", 0)],
+            kind: None,
+        });
+        sewn
+    }
+
     #[test]
     fn seam_mismatch_is_the_worst_stitch_per_pattern_averaged_over_patterns() {
         // A 10 cm edge sewn to a 12 cm one: 2 cm apart, not a gather (under half of 10 cm).
-        let mut stitched = prediction(
-            vec![
-                ("a", 0, rectangle(10.0, 10.0, [0.0; 3])),
-                ("b", 2, rectangle(12.0, 10.0, [0.0; 3])),
-            ],
-            &[],
-        );
-        stitched.pattern.stitches.push(Stitch {
-            sides: [StitchSide::new("a", 0), StitchSide::new("b", 0)],
-            kind: None,
-        });
+        let stitched = sewn_to_a_10_cm_edge(12.0);
         // And a 10 cm edge gathered into a 30 cm one, which does not count.
-        let mut gathered = prediction(
-            vec![
-                ("a", 0, rectangle(10.0, 10.0, [0.0; 3])),
-                ("b", 2, rectangle(30.0, 10.0, [0.0; 3])),
-            ],
-            &[],
-        );
-        gathered.pattern.stitches.push(Stitch {
-            sides: [StitchSide::new("a", 0), StitchSide::new("b", 0)],
-            kind: None,
-        });
+        let gathered = sewn_to_a_10_cm_edge(30.0);
         let truths = [
             truth(0, rectangle(10.0, 10.0, [0.0; 3])),
             truth(2, rectangle(10.0, 10.0, [0.0; 3])),
