@@ -112,6 +112,37 @@ pub fn polygon_contains(points: &[Point], p: Point) -> bool {
     inside
 }
 
+/// The intersection over union of two closed polygons, sampled at the centres of a
+/// `grid` × `grid` lattice of cells over `frame` (a polygon's part outside it is not counted);
+/// 0 when neither holds a sample.
+pub fn polygon_iou_in(a: &[Point], b: &[Point], frame: Rect, grid: usize) -> f64 {
+    let (mut both, mut either) = (0usize, 0usize);
+    for row in 0..grid {
+        for col in 0..grid {
+            let p = Point::new(
+                frame.x0 + (col as f64 + 0.5) / grid as f64 * frame.width(),
+                frame.y0 + (row as f64 + 0.5) / grid as f64 * frame.height(),
+            );
+            let (in_a, in_b) = (polygon_contains(a, p), polygon_contains(b, p));
+            both += usize::from(in_a && in_b);
+            either += usize::from(in_a || in_b);
+        }
+    }
+    if either == 0 {
+        0.0
+    } else {
+        both as f64 / either as f64
+    }
+}
+
+/// The bounding box of some points (a point at the origin for none).
+pub fn points_bounds(points: &[Point]) -> Rect {
+    let first = points.first().copied().unwrap_or(Point::ZERO);
+    points
+        .iter()
+        .fold(Rect::from_points(first, first), |r, p| r.union_pt(*p))
+}
+
 /// Whether two non-neighbouring sides of a closed polygon cross each other.
 pub fn polygon_self_intersects(points: &[Point]) -> bool {
     let n = points.len();

@@ -3,6 +3,7 @@
 
 use kurbo::{Point, Vec2};
 
+use crate::geometry::{points_bounds, polygon_iou_in};
 use crate::panel::Panel;
 
 /// The mean distance (cm) between the loop vertices of two panels after centring each loop on
@@ -36,6 +37,26 @@ pub fn loop_l2(predicted: &[Point], truth: &[Point]) -> f64 {
                 / n as f64
         })
         .fold(f64::INFINITY, f64::min)
+}
+
+/// The grid (cells a side) on which [`centred_shape_iou`] compares two panels.
+const SHAPE_IOU_GRID: usize = 128;
+
+/// The shape IoU of two panels: the intersection over union of their outlines, each centred on
+/// its bounding box's centre, in cm (so size and proportions count, where a panel sits does
+/// not), sampled on a grid over the box around both.
+pub fn centred_shape_iou(a: &Panel, b: &Panel) -> f64 {
+    let centred = |panel: &Panel| -> Vec<Point> {
+        let outline = panel.flatten(0.05);
+        let centre = points_bounds(&outline).center();
+        outline.iter().map(|p| *p - centre.to_vec2()).collect()
+    };
+    let (a, b) = (centred(a), centred(b));
+    let frame = points_bounds(&a).union(points_bounds(&b));
+    if frame.width() <= 0.0 || frame.height() <= 0.0 {
+        return 0.0;
+    }
+    polygon_iou_in(&a, &b, frame, SHAPE_IOU_GRID)
 }
 
 /// Panel L2 without the centring: the mean distance (cm) between the two panels' loop vertices
@@ -89,6 +110,29 @@ mod tests {
             Point::new(offset + 2.0, offset + 2.0),
             Point::new(offset, offset + 2.0),
         ]
+    }
+
+    /// A `width` × `height` rectangle with its corner at `at`.
+    fn rectangle(at: f64, width: f64, height: f64) -> Panel {
+        Panel::polygon(vec![
+            Point::new(at, at),
+            Point::new(at + width, at),
+            Point::new(at + width, at + height),
+            Point::new(at, at + height),
+        ])
+    }
+
+    #[test]
+    fn shape_iou_ignores_where_a_panel_sits_but_not_its_size() {
+        // The same 40 × 60 cm rectangle anywhere: 1.
+        let iou = centred_shape_iou(&rectangle(0.0, 40.0, 60.0), &rectangle(25.0, 40.0, 60.0));
+        assert!((iou - 1.0).abs() < 1e-9, "{iou}");
+        // A 40 × 60 inside a 40 × 120, both centred: 2400 / 4800 cm² = 0.5 by hand.
+        let iou = centred_shape_iou(&rectangle(0.0, 40.0, 60.0), &rectangle(7.0, 40.0, 120.0));
+        assert!((iou - 0.5).abs() < 0.01, "{iou}");
+        // A 20 × 20 square and a 40 × 10 bar, both centred: 200 / (400 + 400 - 200) = 1/3.
+        let iou = centred_shape_iou(&rectangle(0.0, 20.0, 20.0), &rectangle(0.0, 40.0, 10.0));
+        assert!((iou - 1.0 / 3.0).abs() < 0.01, "{iou}");
     }
 
     #[test]

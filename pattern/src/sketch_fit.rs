@@ -12,7 +12,9 @@
 use kurbo::{CubicBez, ParamCurve, Point, Rect, Vec2};
 
 use crate::curve::{Curve, absolute_to_relative};
-use crate::geometry::{polygon_contains, polygon_self_intersects, polygon_signed_area};
+use crate::geometry::{
+    points_bounds, polygon_iou_in, polygon_self_intersects, polygon_signed_area,
+};
 use crate::panel::Panel;
 
 /// Points to which both loops are resampled for the turn and the corners' places.
@@ -63,9 +65,9 @@ pub fn fit_to_silhouette(panel: &Panel, silhouette: &[Point]) -> Result<Panel, S
         .filter(|p| p.x.is_finite() && p.y.is_finite())
         .collect();
     sketch.dedup_by(|a, b| a.distance(*b) < 1e-9);
-    let sketch_box = bounds(&sketch);
+    let sketch_box = points_bounds(&sketch);
     let panel_loop = panel.flatten(0.05);
-    let panel_box = bounds(&panel_loop);
+    let panel_box = points_bounds(&panel_loop);
     let extent = |r: Rect| r.width().max(r.height());
     if sketch.len() < 3 || extent(sketch_box) < 1e-9 || polygon_signed_area(&sketch).abs() < 1e-12 {
         return Err(SketchFitError::TooSmall);
@@ -140,7 +142,7 @@ pub fn silhouette_iou(panel: &Panel, silhouette: &[Point]) -> f64 {
 /// [`silhouette_iou`] of two closed polygons.
 pub fn shape_iou(outline: &[Point], silhouette: &[Point]) -> f64 {
     let unit = |points: &[Point]| -> Option<Vec<Point>> {
-        let r = bounds(points);
+        let r = points_bounds(points);
         (points.len() >= 3 && r.width() > 1e-9 && r.height() > 1e-9).then(|| {
             points
                 .iter()
@@ -151,23 +153,7 @@ pub fn shape_iou(outline: &[Point], silhouette: &[Point]) -> f64 {
     let (Some(a), Some(b)) = (unit(outline), unit(silhouette)) else {
         return 0.0;
     };
-    let (mut both, mut either) = (0usize, 0usize);
-    for row in 0..IOU_GRID {
-        for col in 0..IOU_GRID {
-            let p = Point::new(
-                (col as f64 + 0.5) / IOU_GRID as f64,
-                (row as f64 + 0.5) / IOU_GRID as f64,
-            );
-            let (in_a, in_b) = (polygon_contains(&a, p), polygon_contains(&b, p));
-            both += usize::from(in_a && in_b);
-            either += usize::from(in_a || in_b);
-        }
-    }
-    if either == 0 {
-        0.0
-    } else {
-        both as f64 / either as f64
-    }
+    polygon_iou_in(&a, &b, Rect::new(0.0, 0.0, 1.0, 1.0), IOU_GRID)
 }
 
 /// The closed polyline of a sketch given as stroke steps (`dx, dy, pen`, as the sketch encoder
@@ -298,14 +284,6 @@ impl LoopByLength {
         };
         self.points[i].lerp(self.points[(i + 1) % self.points.len()], t)
     }
-}
-
-/// The bounding box of some points.
-fn bounds(points: &[Point]) -> Rect {
-    let first = points.first().copied().unwrap_or(Point::ZERO);
-    points
-        .iter()
-        .fold(Rect::from_points(first, first), |r, p| r.union_pt(*p))
 }
 
 #[cfg(test)]
