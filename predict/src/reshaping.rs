@@ -13,7 +13,7 @@ use pattern::body_landmarks::{
 };
 use pattern::classes::mirror_slot_pairs;
 use pattern::reshape::{
-    hem_width, lengthen, longest_direction, panel_direction, scale_hem, width_below_top,
+    Span, hem_width, lengthen, longest_direction, panel_direction, scale_hem, width_below_top,
 };
 use pattern::{Panel, true_seams};
 
@@ -147,6 +147,24 @@ fn body_offset(predicted: &PredictedPattern) -> f64 {
         17..=18,
     ])
     .map_or(0.0, |waist| waist - WAIST_TOP_Y)
+}
+
+/// How long (cm) `panel` of `part` is as a reshape of that part reads it: its extent from top
+/// to hem along [`length_direction`]; `None` for a panel that lies across its own length.
+pub fn panel_length(panel: &Panel, part: ReshapedPart) -> Option<f64> {
+    length_direction(panel, part).map(|along| Span::of(panel, along).length())
+}
+
+/// The part a slot belongs to for reshapes, if any.
+pub fn reshaped_part_of(slot: usize) -> Option<ReshapedPart> {
+    [
+        ReshapedPart::Bodice,
+        ReshapedPart::Sleeves,
+        ReshapedPart::Skirt,
+        ReshapedPart::Legs,
+    ]
+    .into_iter()
+    .find(|part| part_slots(*part).contains(&slot))
 }
 
 /// The direction in `panel`'s frame from its top to its hem: down for skirts, legs and bodices;

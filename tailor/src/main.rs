@@ -41,6 +41,9 @@ enum Command {
     /// Measure how the frame a garment's file is given in (units, up axis, yaw) changes its
     /// prediction.
     Frames(commands::frames::Args),
+    /// The personalization table: scans of test garments turned towards garments of other
+    /// types by name, by name and lengths, and by sketches, scored on the patterns the app gives.
+    Transfers(commands::transfers::Args),
     /// Store trained weights with their matrices in 8 bits (a third of the f16 file).
     Quantize(commands::quantize::Args),
     /// Predict the sewing pattern of a garment scan, optionally personalized by a prompt.
@@ -62,6 +65,7 @@ fn main() -> ExitCode {
         Command::Datagen(args) => commands::datagen::run(args),
         Command::Train(args) => commands::train::run(args),
         Command::Frames(args) => commands::frames::run(args),
+        Command::Transfers(args) => commands::transfers::run(args),
         Command::Quantize(args) => commands::quantize::run(args),
         Command::Eval(args) => commands::eval::run(args),
         Command::Predict(args) => commands::predict::run(args),

@@ -1,5 +1,5 @@
-//! `tailor frames` and `tailor eval --drape-back` with the committed weights, on the training
-//! crate's two-garment fixture dataset (a tee and a two-panel skirt).
+//! `tailor frames`, `tailor eval --drape-back` and `tailor transfers` with the committed weights,
+//! on the training crate's two-garment fixture dataset (a tee and a two-panel skirt).
 
 mod common;
 
@@ -105,4 +105,43 @@ fn eval_drapes_back_each_prediction_and_gives_its_chamfer_distance() {
     // clouds it was given; a pattern of the wrong garment is tens of centimetres off.
     let median = back["median_chamfer_cm"].as_f64().unwrap();
     assert!(median > 0.0 && median < 4.0, "{back}");
+}
+
+#[test]
+fn transfers_switch_the_slots_by_name_and_draw_each_sketched_panel_along_its_sketch() {
+    let dir = scratch("frames", "transfers");
+    let data = fixture(&dir, "test_seen");
+    let table = dir.join("transfers.json");
+    let out = tailor_ok(&[
+        "transfers",
+        "--data",
+        data.to_str().unwrap(),
+        "--splits",
+        "test_seen",
+        "--pairs",
+        "2",
+        "--json",
+        table.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("all/sketch"), "{stdout}");
+    let table = read_json(&table);
+    assert_eq!(table["pairs"], 2, "{table}");
+    let rows = &table["rows"];
+    // The tee's scan towards the skirt and the skirt's towards the tee: before, neither has a
+    // slot of the other; "make it a skirt" / "make it a t-shirt" gives exactly the target's.
+    let before = &rows["all/before"];
+    assert_eq!(before["right_slots_pct"], 0.0, "{before}");
+    assert!(
+        before["missing_per_pair"].as_f64().unwrap() >= 2.0,
+        "{before}"
+    );
+    assert_eq!(rows["all/text"]["right_slots_pct"], 100.0, "{rows}");
+    // Every panel of the target sketched: each drawn panel follows its (jittered) sketch.
+    let sketch = &rows["all/sketch"];
+    assert!(sketch["sketched_panels"].as_u64().unwrap() >= 6, "{sketch}");
+    let fidelity = sketch["sketch_fidelity_median"].as_f64().unwrap();
+    assert!(fidelity >= 0.85, "{sketch}");
+    let shape = sketch["shape_iou"].as_f64().unwrap();
+    assert!(shape > 0.0 && shape <= 1.0, "{sketch}");
 }

@@ -83,13 +83,13 @@ pub struct Args {
 }
 
 /// One test garment read from the dataset.
-struct TestItem {
-    garment_type: String,
-    cloud: Vec<[f32; 3]>,
-    truth: Vec<TruthPanel>,
-    presence: Vec<bool>,
-    stitches: Vec<(usize, usize)>,
-    sketches: Vec<Option<Vec<[f32; 3]>>>,
+pub(crate) struct TestItem {
+    pub(crate) garment_type: String,
+    pub(crate) cloud: Vec<[f32; 3]>,
+    pub(crate) truth: Vec<TruthPanel>,
+    pub(crate) presence: Vec<bool>,
+    pub(crate) stitches: Vec<(usize, usize)>,
+    pub(crate) sketches: Vec<Option<Vec<[f32; 3]>>>,
 }
 
 /// The transfer cases of the personalization table: (scan's type, prompted type).
@@ -369,7 +369,7 @@ fn sketch_prompt(item: &TestItem) -> Prompt {
 
 /// Reads a test garment: its cloud in cm, its ground-truth panels by slot, its stitches as the
 /// network's flat edge indices, and a seeded sketch of each panel.
-fn read_item(
+pub(crate) fn read_item(
     dir: &Path,
     config: &model::network::PersonalTailorConfig,
     scan_like: bool,

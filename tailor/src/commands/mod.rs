@@ -13,6 +13,7 @@ pub mod sample;
 pub mod shard;
 pub mod sketch_arg;
 pub mod train;
+pub mod transfers;
 pub mod validate;
 pub mod wild;
 

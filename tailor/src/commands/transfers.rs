@@ -1,0 +1,415 @@
+//! `tailor transfers --data DIR [--splits S...] [--pairs N] [--scan-like] [--weights W]
+//! [--json OUT]`: the personalization table on the patterns the app gives.
+//!
+//! Each transfer pair is a scan of one garment (the source) and a garment of another type (the
+//! target) that the user wants instead. The source's scan is predicted as the app does (no
+//! instruction, the network's vote), then personalized towards the target three ways, each
+//! through the app's own path (`predict_instruction`: the prompt or sketches, then reshapes and
+//! drawn panels, seams trued):
+//! - `text`: the target's type by name ("make it a hoodie"): slots switched, shapes the network's;
+//! - `text_lengths`: the same, then the lengths of its sleeves, skirt and legs said in cm against
+//!   the `text` result, as a user who knows the target's measurements would ("sleeves 12 cm
+//!   longer");
+//! - `sketch`: every panel the target has sketched from its own outline, jittered as people draw.
+//!
+//! Per result, against the target's true panels: the shape IoU of each panel both have (outlines
+//! centred, in cm: [`centred_shape_iou`]), the target's slots the result lacks and the slots it
+//! has that the target does not, reported apart from shape; and the paper's reading, the IoU
+//! over every slot either has with a missing or extra one scored 0. For `sketch`, the sketch
+//! fidelity: each drawn panel's IoU with the silhouette that was sketched, both scaled to their
+//! bounding box ([`silhouette_iou`]).
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use design::garment_types::GARMENT_NAMES;
+use design::{Instruction, ReshapedPart, SlotState, interpret};
+use futures_executor::block_on;
+use indicatif::ProgressBar;
+use pattern::Panel;
+use pattern::metrics::centred_shape_iou;
+use pattern::sketch_fit::{silhouette_iou, silhouette_of_steps};
+use pattern::templates::UNSEEN_TYPES;
+use predict::{PatternPredictor, PredictedPattern, no_pause, panel_length, reshaped_part_of};
+use rand_chacha::ChaCha8Rng;
+use rand_chacha::rand_core::{RngCore, SeedableRng};
+use serde::Serialize;
+use serde_json::{Value, json};
+use training::example_loader::split_items;
+
+use super::eval::{TestItem, read_item};
+use crate::drape_back::median;
+use crate::evaluation::TruthPanel;
+use crate::predictor_weights::load_predictor;
+
+/// Arguments of `tailor transfers`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The dataset folder (from `tailor datagen`).
+    #[arg(long)]
+    data: PathBuf,
+    /// The splits whose garments make the pairs.
+    #[arg(long, num_args = 1.., default_values_t = ["test_seen".to_string(), "test_unseen".to_string()])]
+    splits: Vec<String>,
+    /// How many pairs: each garment in turn is a source, its target drawn among the garments of
+    /// other types.
+    #[arg(long, default_value_t = 240)]
+    pairs: usize,
+    /// Give the network scan-like clouds (as `tailor eval --scan-like`), the input a user's scan
+    /// gives.
+    #[arg(long)]
+    scan_like: bool,
+    /// Other trained weights; the committed weights, built into `tailor`, by default.
+    #[arg(long)]
+    weights: Option<PathBuf>,
+    /// Write the table as JSON here too.
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
+/// The ways a source is personalized, in the table's order (`before`: not at all).
+const MODES: [&str; 4] = ["before", "text", "text_lengths", "sketch"];
+
+/// Parts whose lengths `text_lengths` says, and the least difference (cm) worth saying.
+const SAID_PARTS: [ReshapedPart; 3] = [
+    ReshapedPart::Sleeves,
+    ReshapedPart::Skirt,
+    ReshapedPart::Legs,
+];
+const SAID_LENGTH_CM: f64 = 2.0;
+
+/// One personalized result against its target.
+#[derive(Clone, Debug, Default)]
+struct TransferScore {
+    /// The mean shape IoU over the slots both have (NaN when they share none).
+    shape_iou: f64,
+    /// The IoU over every slot either has, a missing or extra one scored 0.
+    union_iou: f64,
+    /// The target's slots the result lacks.
+    missing: usize,
+    /// The result's slots the target lacks.
+    extra: usize,
+    /// Each sketched panel's IoU with its sketch (sketch mode only).
+    fidelity: Vec<f64>,
+}
+
+/// `result` against the `target`'s true panels.
+fn score(result: &PredictedPattern, target: &[TruthPanel]) -> TransferScore {
+    let ours: BTreeMap<usize, &Panel> = result
+        .panel_slots
+        .iter()
+        .filter_map(|(name, slot)| Some((*slot, result.pattern.panels.get(name)?)))
+        .collect();
+    let ious: Vec<f64> = target
+        .iter()
+        .filter_map(|t| Some(centred_shape_iou(ours.get(&t.slot)?, &t.panel)))
+        .collect();
+    let missing = target
+        .iter()
+        .filter(|t| !ours.contains_key(&t.slot))
+        .count();
+    let extra = ours
+        .keys()
+        .filter(|slot| !target.iter().any(|t| t.slot == **slot))
+        .count();
+    let union = ious.len() + missing + extra;
+    TransferScore {
+        shape_iou: if ious.is_empty() {
+            f64::NAN
+        } else {
+            ious.iter().sum::<f64>() / ious.len() as f64
+        },
+        union_iou: ious.iter().sum::<f64>() / union.max(1) as f64,
+        missing,
+        extra,
+        fidelity: Vec::new(),
+    }
+}
+
+/// The name a user calls a garment type by ("hoodie" for `jacket_hood`).
+fn everyday_name(garment_type: &str) -> String {
+    GARMENT_NAMES
+        .iter()
+        .find(|(t, _)| *t == garment_type)
+        .map_or_else(
+            || garment_type.replace('_', " "),
+            |(_, names)| names[0].to_string(),
+        )
+}
+
+/// The mean length (cm) of `part`'s panels among `panels` (slot, panel), if it has any.
+fn part_length<'a>(
+    panels: impl IntoIterator<Item = (usize, &'a Panel)>,
+    part: ReshapedPart,
+) -> Option<f64> {
+    let lengths: Vec<f64> = panels
+        .into_iter()
+        .filter(|(slot, _)| reshaped_part_of(*slot) == Some(part))
+        .filter_map(|(_, panel)| panel_length(panel, part))
+        .collect();
+    (!lengths.is_empty()).then(|| lengths.iter().sum::<f64>() / lengths.len() as f64)
+}
+
+/// The clauses that say how much longer or shorter than in `result` the target's sleeves, skirt
+/// and legs are, where both have them and they differ by [`SAID_LENGTH_CM`] or more.
+fn length_clauses(result: &PredictedPattern, target: &[TruthPanel]) -> Vec<String> {
+    let ours = || {
+        result
+            .panel_slots
+            .iter()
+            .filter_map(|(name, slot)| Some((*slot, result.pattern.panels.get(name)?)))
+    };
+    SAID_PARTS
+        .iter()
+        .filter_map(|&part| {
+            let have = part_length(ours(), part)?;
+            let want = part_length(target.iter().map(|t| (t.slot, &t.panel)), part)?;
+            let by = (want - have).round();
+            (by.abs() >= SAID_LENGTH_CM).then(|| {
+                let way = if by > 0.0 { "longer" } else { "shorter" };
+                format!("{} {:.0} cm {way}", part.name(), by.abs())
+            })
+        })
+        .collect()
+}
+
+/// The instruction that sketches every panel `target` has from its own (jittered) outline, and
+/// switches every other slot off; a slot without an outline is asked for by text.
+fn sketch_instruction(target: &TestItem) -> Instruction {
+    let mut instruction = Instruction::from_active(&target.presence);
+    for (slot, sketch) in target.sketches.iter().enumerate() {
+        if let (true, Some(steps)) = (target.presence[slot], sketch) {
+            instruction = instruction.with_slot(slot, SlotState::Sketch(steps.clone()));
+        }
+    }
+    instruction
+}
+
+/// The four results of one pair: before, and after each way of personalizing.
+fn transfer(
+    predictor: &PatternPredictor,
+    source: &TestItem,
+    target: &TestItem,
+) -> Result<[TransferScore; 4]> {
+    let (scan, before) = block_on(predictor.predict_cloud(&source.cloud, no_pause))?;
+    let active: Vec<bool> = (0..model::SLOT_COUNT)
+        .map(|slot| before.panel_slots.iter().any(|(_, s)| *s == slot))
+        .collect();
+    let from_active = Instruction::from_active(&active);
+    let said = |text: &str| -> Result<PredictedPattern> {
+        let instruction = interpret(text).apply(&from_active);
+        Ok(block_on(predictor.predict_instruction(
+            &scan,
+            &instruction,
+            no_pause,
+        ))?)
+    };
+    let named = format!("make it a {}", everyday_name(&target.garment_type));
+    let text = said(&named)?;
+    let clauses = length_clauses(&text, &target.truth);
+    let text_lengths = if clauses.is_empty() {
+        text.clone()
+    } else {
+        said(&format!("{named}, {}", clauses.join(", ")))?
+    };
+    let instruction = sketch_instruction(target);
+    let sketch = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
+    let mut sketch_score = score(&sketch, &target.truth);
+    sketch_score.fidelity = instruction
+        .slots
+        .iter()
+        .enumerate()
+        .filter_map(|(slot, state)| {
+            let SlotState::Sketch(steps) = state else {
+                return None;
+            };
+            let (name, _) = sketch.panel_slots.iter().find(|(_, s)| *s == slot)?;
+            let panel = sketch.pattern.panels.get(name)?;
+            Some(silhouette_iou(panel, &silhouette_of_steps(steps)))
+        })
+        .collect();
+    Ok([
+        score(&before, &target.truth),
+        score(&text, &target.truth),
+        score(&text_lengths, &target.truth),
+        sketch_score,
+    ])
+}
+
+/// A row of the table: one way of personalizing over a group of pairs.
+#[derive(Clone, Debug, Default, Serialize)]
+struct TransferRow {
+    /// Pairs in the group.
+    pairs: usize,
+    /// Mean over the pairs of their mean shape IoU (pairs sharing no slot left out).
+    shape_iou: f64,
+    /// Its median.
+    shape_iou_median: f64,
+    /// Pairs whose result has exactly the target's slots (%).
+    right_slots_pct: f64,
+    /// The target's slots missing from the result, per pair.
+    missing_per_pair: f64,
+    /// The result's slots the target lacks, per pair.
+    extra_per_pair: f64,
+    /// Mean IoU over every slot either side has, missing and extra ones scored 0.
+    union_iou: f64,
+    /// Median sketch fidelity over the sketched panels (sketch mode only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sketch_fidelity_median: Option<f64>,
+    /// Mean sketch fidelity.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sketch_fidelity_mean: Option<f64>,
+    /// Sketched panels drawn.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sketched_panels: Option<usize>,
+}
+
+impl TransferRow {
+    fn of(scores: &[&TransferScore]) -> TransferRow {
+        let n = scores.len().max(1) as f64;
+        let shapes: Vec<f64> = scores
+            .iter()
+            .map(|s| s.shape_iou)
+            .filter(|v| v.is_finite())
+            .collect();
+        let fidelity: Vec<f64> = scores.iter().flat_map(|s| s.fidelity.clone()).collect();
+        let shape_iou = shapes.iter().sum::<f64>() / shapes.len().max(1) as f64;
+        let right = scores.iter().filter(|s| s.missing + s.extra == 0).count();
+        TransferRow {
+            pairs: scores.len(),
+            shape_iou,
+            shape_iou_median: median(&shapes).unwrap_or(f64::NAN),
+            right_slots_pct: 100.0 * right as f64 / n,
+            missing_per_pair: scores.iter().map(|s| s.missing).sum::<usize>() as f64 / n,
+            extra_per_pair: scores.iter().map(|s| s.extra).sum::<usize>() as f64 / n,
+            union_iou: scores.iter().map(|s| s.union_iou).sum::<f64>() / n,
+            sketched_panels: (!fidelity.is_empty()).then_some(fidelity.len()),
+            sketch_fidelity_mean: (!fidelity.is_empty())
+                .then(|| fidelity.iter().sum::<f64>() / fidelity.len() as f64),
+            sketch_fidelity_median: median(&fidelity),
+        }
+    }
+}
+
+/// The pairs: garment `p mod n` as the source of pair `p`, its target drawn (seeded by `p`)
+/// among the garments of other types.
+fn pairs(items: &[TestItem], count: usize) -> Vec<(usize, usize)> {
+    (0..count)
+        .filter_map(|p| {
+            let source = p % items.len().max(1);
+            let others: Vec<usize> = (0..items.len())
+                .filter(|&j| items[j].garment_type != items[source].garment_type)
+                .collect();
+            let mut rng = ChaCha8Rng::seed_from_u64(p as u64);
+            let pick = *others.get(rng.next_u64() as usize % others.len().max(1))?;
+            Some((source, pick))
+        })
+        .collect()
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> Result<ExitCode> {
+    let predictor = load_predictor(args.weights.as_deref())?;
+    let config = predictor.config().clone();
+    let mut items = Vec::new();
+    for split in &args.splits {
+        for dir in split_items(&args.data, split)? {
+            items.push(read_item(&dir, &config, args.scan_like)?);
+        }
+    }
+    let pairs = pairs(&items, args.pairs);
+    if pairs.is_empty() {
+        anyhow::bail!(
+            "no transfer pairs: the splits {:?} of {} need garments of two types or more",
+            args.splits,
+            args.data.display()
+        );
+    }
+    let bar = ProgressBar::new(pairs.len() as u64);
+    let mut scored: Vec<(bool, [TransferScore; 4])> = Vec::new();
+    for &(source, target) in &pairs {
+        let scores = transfer(&predictor, &items[source], &items[target])
+            .with_context(|| format!("the pair {source} -> {target}"))?;
+        let unseen = UNSEEN_TYPES.contains(&items[target].garment_type.as_str());
+        scored.push((unseen, scores));
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let mut rows = serde_json::Map::new();
+    for (group, keep) in [
+        ("all", None),
+        ("target_seen", Some(false)),
+        ("target_unseen", Some(true)),
+    ] {
+        for (m, mode) in MODES.iter().enumerate() {
+            let scores: Vec<&TransferScore> = scored
+                .iter()
+                .filter(|(unseen, _)| keep.is_none_or(|k| k == *unseen))
+                .map(|(_, s)| &s[m])
+                .collect();
+            let row = TransferRow::of(&scores);
+            rows.insert(format!("{group}/{mode}"), serde_json::to_value(row)?);
+        }
+    }
+    print_table(&rows);
+    if let Some(path) = &args.json {
+        let table = json!({
+            "splits": args.splits, "garments": items.len(), "pairs": pairs.len(),
+            "scan_like": args.scan_like, "rows": rows,
+        });
+        fs::write(path, serde_json::to_string_pretty(&table)?)
+            .with_context(|| format!("writing {}", path.display()))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_table(rows: &serde_json::Map<String, Value>) {
+    println!(
+        "{:28} {:>5} {:>9} {:>8} {:>8} {:>8} {:>7} {:>9} {:>9}",
+        "pairs/way", "n", "shapeIoU", "median", "slots", "missing", "extra", "unionIoU", "fidelity"
+    );
+    for (key, r) in rows {
+        let f = |k: &str| r[k].as_f64().unwrap_or(f64::NAN);
+        let fidelity = r["sketch_fidelity_median"]
+            .as_f64()
+            .map_or(String::new(), |v| format!("{v:.3}"));
+        println!(
+            "{key:28} {:>5} {:>9.3} {:>8.3} {:>7.1}% {:>8.2} {:>7.2} {:>9.3} {:>9}",
+            r["pairs"],
+            f("shape_iou"),
+            f("shape_iou_median"),
+            f("right_slots_pct"),
+            f("missing_per_pair"),
+            f("extra_per_pair"),
+            f("union_iou"),
+            fidelity
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pattern::garment_sets::template_slot_set;
+    use pattern::templates::GARMENT_TYPES;
+
+    #[test]
+    fn every_garment_type_is_asked_for_by_its_everyday_name() {
+        let tee = Instruction::from_active(&template_slot_set("tee").expect("the tee"));
+        for garment_type in GARMENT_TYPES {
+            let name = everyday_name(garment_type);
+            let read = interpret(&format!("make it a {name}"));
+            assert!(
+                read.unknown.is_empty(),
+                "{garment_type}: {:?}",
+                read.unknown
+            );
+            let asked = read.apply(&tee).active();
+            let want = template_slot_set(garment_type).expect("a template");
+            assert_eq!(asked, want.to_vec(), "{garment_type}: {name:?}");
+        }
+    }
+}
