@@ -64,6 +64,18 @@ pub struct PredictedPattern {
     pub sketched: Vec<String>,
 }
 
+impl PredictedPattern {
+    /// Whether each class slot has a panel in the pattern: the slots an instruction built on this
+    /// prediction keeps on.
+    pub fn active_slots(&self) -> Vec<bool> {
+        let mut active = vec![false; model::SLOT_COUNT];
+        for (_, slot) in &self.panel_slots {
+            active[*slot] = true;
+        }
+        active
+    }
+}
+
 /// A scan encoded for editing, with the network's vote on which panels it has.
 #[derive(Clone, Debug)]
 pub struct RecognizedScan {

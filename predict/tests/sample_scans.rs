@@ -257,11 +257,8 @@ fn predicted_as_page_does(
 ) -> (EncodedScan, PredictedPattern, Instruction) {
     let (scan, first) =
         block_on(predictor.predict_cloud(&cloud_of(sample, SAMPLING_SEED), no_pause)).unwrap();
-    let mut active = vec![false; model::SLOT_COUNT];
-    for slot in slots(&first) {
-        active[slot] = true;
-    }
-    (scan, first, Instruction::from_active(&active))
+    let instruction = Instruction::from_active(&first.active_slots());
+    (scan, first, instruction)
 }
 
 /// The sample's pattern before and after `prompt`, as the page and `tailor predict --prompt`

@@ -5,26 +5,12 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{scratch, tailor_ok};
+use common::{fixture_dataset, scratch, tailor_ok};
 use serde_json::Value;
 
 /// The fixture's two garments, both in `split`.
 fn fixture(dir: &Path, split: &str) -> PathBuf {
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../training/tests/fixtures/dataset");
-    let data = dir.join("dataset");
-    for item in ["tee/00000", "skirt_2_panels/00000"] {
-        std::fs::create_dir_all(data.join(item)).unwrap();
-        for file in ["points.bin", "masks.bin", "meta.json", "pattern.json"] {
-            std::fs::copy(source.join(item).join(file), data.join(item).join(file)).unwrap();
-        }
-    }
-    std::fs::create_dir_all(data.join("splits")).unwrap();
-    std::fs::write(
-        data.join(format!("splits/{split}.txt")),
-        "tee/00000\nskirt_2_panels/00000\n",
-    )
-    .unwrap();
-    data
+    fixture_dataset(dir, &[split])
 }
 
 fn read_json(path: &Path) -> Value {

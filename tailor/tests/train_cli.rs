@@ -1,34 +1,15 @@
 //! `tailor train` and `tailor eval` on the two-garment fixture dataset with the tiny network.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn tailor(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tailor"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::{fixture_dataset, tailor};
 
-/// The model crate's two-garment fixture dataset, copied with both garments in every split.
+/// The fixture dataset with both garments in every split.
 fn fixture(dir: &Path) -> PathBuf {
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../training/tests/fixtures/dataset");
-    let data = dir.join("dataset");
-    for item in ["tee/00000", "skirt_2_panels/00000"] {
-        std::fs::create_dir_all(data.join(item)).unwrap();
-        for file in ["points.bin", "masks.bin", "meta.json", "pattern.json"] {
-            std::fs::copy(source.join(item).join(file), data.join(item).join(file)).unwrap();
-        }
-    }
-    std::fs::create_dir_all(data.join("splits")).unwrap();
-    for split in ["train", "valid", "test_seen", "test_unseen"] {
-        std::fs::write(
-            data.join(format!("splits/{split}.txt")),
-            "tee/00000\nskirt_2_panels/00000\n",
-        )
-        .unwrap();
-    }
-    data
+    fixture_dataset(dir, &["train", "valid", "test_seen", "test_unseen"])
 }
 
 fn check(out: &Output) -> String {

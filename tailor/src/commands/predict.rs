@@ -191,10 +191,7 @@ pub fn predict_mesh(
     sketches: &[(usize, Vec<[f32; 3]>)],
 ) -> Result<ScanPrediction> {
     let (scan, predicted) = block_on(predictor.predict_cloud(&scan_cloud(mesh, seed), no_pause))?;
-    let mut active = vec![false; model::SLOT_COUNT];
-    for (_, slot) in &predicted.panel_slots {
-        active[*slot] = true;
-    }
+    let active = predicted.active_slots();
     let sketched = |instruction: Instruction| {
         sketches.iter().fold(instruction, |i, (slot, steps)| {
             i.with_slot(*slot, SlotState::Sketch(steps.clone()))

@@ -96,13 +96,17 @@ struct TransferScore {
     fidelity: Vec<f64>,
 }
 
-/// `result` against the `target`'s true panels.
-fn score(result: &PredictedPattern, target: &[TruthPanel]) -> TransferScore {
-    let ours: BTreeMap<usize, &Panel> = result
+/// `result`'s panels with their class slots.
+fn panels_by_slot(result: &PredictedPattern) -> impl Iterator<Item = (usize, &Panel)> {
+    result
         .panel_slots
         .iter()
         .filter_map(|(name, slot)| Some((*slot, result.pattern.panels.get(name)?)))
-        .collect();
+}
+
+/// `result` against the `target`'s true panels.
+fn score(result: &PredictedPattern, target: &[TruthPanel]) -> TransferScore {
+    let ours: BTreeMap<usize, &Panel> = panels_by_slot(result).collect();
     let ious: Vec<f64> = target
         .iter()
         .filter_map(|t| Some(centred_shape_iou(ours.get(&t.slot)?, &t.panel)))
@@ -156,16 +160,10 @@ fn part_length<'a>(
 /// The clauses that say how much longer or shorter than in `result` the target's sleeves, skirt
 /// and legs are, where both have them and they differ by [`SAID_LENGTH_CM`] or more.
 fn length_clauses(result: &PredictedPattern, target: &[TruthPanel]) -> Vec<String> {
-    let ours = || {
-        result
-            .panel_slots
-            .iter()
-            .filter_map(|(name, slot)| Some((*slot, result.pattern.panels.get(name)?)))
-    };
     SAID_PARTS
         .iter()
         .filter_map(|&part| {
-            let have = part_length(ours(), part)?;
+            let have = part_length(panels_by_slot(result), part)?;
             let want = part_length(target.iter().map(|t| (t.slot, &t.panel)), part)?;
             let by = (want - have).round();
             (by.abs() >= SAID_LENGTH_CM).then(|| {
@@ -195,10 +193,7 @@ fn transfer(
     target: &TestItem,
 ) -> Result<[TransferScore; 4]> {
     let (scan, before) = block_on(predictor.predict_cloud(&source.cloud, no_pause))?;
-    let active: Vec<bool> = (0..model::SLOT_COUNT)
-        .map(|slot| before.panel_slots.iter().any(|(_, s)| *s == slot))
-        .collect();
-    let from_active = Instruction::from_active(&active);
+    let from_active = Instruction::from_active(&before.active_slots());
     let said = |text: &str| -> Result<PredictedPattern> {
         let instruction = interpret(text).apply(&from_active);
         Ok(block_on(predictor.predict_instruction(
@@ -226,8 +221,7 @@ fn transfer(
             let SlotState::Sketch(steps) = state else {
                 return None;
             };
-            let (name, _) = sketch.panel_slots.iter().find(|(_, s)| *s == slot)?;
-            let panel = sketch.pattern.panels.get(name)?;
+            let (_, panel) = panels_by_slot(&sketch).find(|(s, _)| *s == slot)?;
             Some(silhouette_iou(panel, &silhouette_of_steps(steps)))
         })
         .collect();

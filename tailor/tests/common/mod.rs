@@ -1,5 +1,5 @@
-//! What the tests of sharded runs share: running `tailor`, scratch folders, and reading a
-//! dataset's files or a batch's summary with the times left out.
+//! What the tests of `tailor` share: running it, scratch folders, the fixture dataset, and
+//! reading a dataset's files or a batch's summary with the times left out.
 
 // Each test binary uses its own part of these.
 #![allow(dead_code)]
@@ -27,6 +27,28 @@ pub fn tailor_ok(args: &[&str]) -> Output {
         String::from_utf8_lossy(&out.stderr)
     );
     out
+}
+
+/// The training crate's two-garment fixture dataset (a tee and a two-panel skirt) copied into
+/// `dir/dataset`, with both garments in each of `splits`.
+pub fn fixture_dataset(dir: &Path, splits: &[&str]) -> PathBuf {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../training/tests/fixtures/dataset");
+    let data = dir.join("dataset");
+    for item in ["tee/00000", "skirt_2_panels/00000"] {
+        fs::create_dir_all(data.join(item)).unwrap();
+        for file in ["points.bin", "masks.bin", "meta.json", "pattern.json"] {
+            fs::copy(source.join(item).join(file), data.join(item).join(file)).unwrap();
+        }
+    }
+    fs::create_dir_all(data.join("splits")).unwrap();
+    for split in splits {
+        fs::write(
+            data.join(format!("splits/{split}.txt")),
+            "tee/00000\nskirt_2_panels/00000\n",
+        )
+        .unwrap();
+    }
+    data
 }
 
 /// A new, empty folder `name` of this test process's own, below `group`.
