@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::instruction::{Instruction, SlotState};
 use crate::operation::SlotOperation;
 use crate::reshape::Reshape;
+use crate::sketch::{Sketch, SketchFrame};
 
 /// An edit of the instruction, as kept in the history and in share links.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -32,8 +33,12 @@ pub enum Edit {
     Sketch {
         /// The slot, 0..23.
         slot: usize,
-        /// Stroke steps `[dx, dy, pen]` (see [`SlotState::Sketch`]).
+        /// Stroke steps `[dx, dy, pen]` (see [`Sketch::steps`]).
         strokes: Vec<[f32; 3]>,
+        /// The size and place it was drawn at, over the panel's guide (none in links made
+        /// before frames existed, and none where no panel was there to draw over).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        frame: Option<SketchFrame>,
     },
     /// Drop a slot's sketch: the slot goes back to its text prompt.
     ClearSketch {
@@ -52,9 +57,17 @@ impl Edit {
                 reshapes,
                 ..
             } => instruction.after_prompt(operations, reshapes),
-            Edit::Sketch { slot, strokes } => {
-                instruction.with_slot(*slot, SlotState::Sketch(strokes.clone()))
-            }
+            Edit::Sketch {
+                slot,
+                strokes,
+                frame,
+            } => instruction.with_slot(
+                *slot,
+                SlotState::Sketch(Sketch {
+                    steps: strokes.clone(),
+                    frame: *frame,
+                }),
+            ),
             Edit::ClearSketch { slot } => match instruction.slots.get(*slot) {
                 Some(SlotState::Sketch(_)) => instruction.with_slot(*slot, SlotState::Text),
                 _ => instruction.clone(),
@@ -75,12 +88,23 @@ mod tests {
         assert_eq!(off.slots[7], SlotState::Off);
         assert_eq!(off.slots[8], SlotState::Text);
         let strokes = vec![[0.1, 0.0, 1.0], [0.0, 0.1, 0.0]];
+        let frame = Some(SketchFrame {
+            centre_cm: [1.0, 2.0],
+            extent_cm: 30.0,
+        });
         let sketched = Edit::Sketch {
             slot: 7,
             strokes: strokes.clone(),
+            frame,
         }
         .apply(&off);
-        assert_eq!(sketched.slots[7], SlotState::Sketch(strokes));
+        assert_eq!(
+            sketched.slots[7],
+            SlotState::Sketch(Sketch {
+                steps: strokes,
+                frame
+            })
+        );
         let cleared = Edit::ClearSketch { slot: 7 }.apply(&sketched);
         assert_eq!(cleared, start);
         assert_eq!(Edit::ClearSketch { slot: 7 }.apply(&off), off);
@@ -119,6 +143,10 @@ mod tests {
         assert_eq!(json, r#"{"kind":"toggle","slot":3,"on":true}"#);
         let clear: Edit = serde_json::from_str(r#"{"kind":"clear_sketch","slot":2}"#).unwrap();
         assert_eq!(clear, Edit::ClearSketch { slot: 2 });
+        let old_sketch: Edit =
+            serde_json::from_str(r#"{"kind":"sketch","slot":2,"strokes":[[0.5,0.5,1.0]]}"#)
+                .unwrap();
+        assert!(matches!(old_sketch, Edit::Sketch { frame: None, .. }));
         assert!(serde_json::from_str::<Edit>(r#"{"kind":"explode"}"#).is_err());
     }
 
@@ -133,6 +161,7 @@ mod tests {
             Edit::Sketch {
                 slot: 99,
                 strokes: vec![],
+                frame: None,
             },
             Edit::ClearSketch { slot: usize::MAX },
         ] {

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::operation::SlotOperation;
 use crate::reshape::Reshape;
+use crate::sketch::Sketch;
 
 /// What one slot asks of the network.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -14,10 +15,8 @@ pub enum SlotState {
     Off,
     /// The slot is on and prompted by its text (the slot's name).
     Text,
-    /// The slot is on and prompted by a sketch of its silhouette: stroke steps `[dx, dy, pen]`
-    /// as the sketch encoder reads them, offsets from the previous point in the sketch's unit
-    /// box and a pen flag of 0 or 1 (`model::sketch_strokes` writes 1 where the pen lifts).
-    Sketch(Vec<[f32; 3]>),
+    /// The slot is on and prompted by a sketch of its silhouette.
+    Sketch(Sketch),
 }
 
 impl SlotState {
@@ -124,7 +123,7 @@ mod tests {
 
     #[test]
     fn switching_on_keeps_a_sketch_and_off_drops_it() {
-        let sketch = SlotState::Sketch(vec![[0.1, 0.2, 1.0]]);
+        let sketch = SlotState::Sketch(Sketch::shape(vec![[0.1, 0.2, 1.0]]));
         let instruction = Instruction::all_text().with_slot(5, sketch.clone());
         assert_eq!(instruction.switched(5, true).slots[5], sketch);
         assert_eq!(instruction.switched(5, false).slots[5], SlotState::Off);

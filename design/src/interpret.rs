@@ -430,7 +430,7 @@ mod tests {
 
     #[test]
     fn a_sketched_slot_keeps_its_sketch_when_the_garment_keeps_it() {
-        let sketch = SlotState::Sketch(vec![[0.2, 0.1, 1.0]]);
+        let sketch = SlotState::Sketch(crate::Sketch::shape(vec![[0.2, 0.1, 1.0]]));
         let start = Instruction::all_text().with_slot(0, sketch.clone());
         let dress = interpret("make it a dress").apply(&start);
         assert_eq!(dress.slots[0], sketch);

@@ -12,6 +12,7 @@ use crate::garment_types::garment_slots;
 use crate::instruction::{Instruction, SlotState};
 use crate::operation::SlotOperation;
 use crate::reshape::{Change, Reshape};
+use crate::sketch::SketchFrame;
 
 /// The most edits a design may hold.
 pub const MAX_EDITS: usize = 1000;
@@ -27,6 +28,10 @@ pub const MAX_STROKE_STEPS: usize = 1024;
 pub const MAX_TOTAL_STROKE_STEPS: usize = 16_384;
 /// The largest stroke offset, in the sketch's unit box.
 pub const MAX_STROKE_OFFSET: f32 = 4.0;
+/// The sizes (cm across) a sketch may be drawn at.
+pub const SKETCH_EXTENT_CM: std::ops::RangeInclusive<f32> = 0.5..=500.0;
+/// How far (cm) from its panel's origin a sketch's centre may lie.
+pub const MAX_SKETCH_CENTRE_CM: f32 = 1000.0;
 /// The most panels of a pattern.
 pub const MAX_PANELS: usize = 64;
 /// The most vertices, and the most edges, of one panel.
@@ -97,7 +102,31 @@ fn check_slot(slot: usize) -> Result<(), String> {
     }
 }
 
-fn check_strokes(steps: &[[f32; 3]], total: &mut usize) -> Result<(), String> {
+fn check_sketch(
+    steps: &[[f32; 3]],
+    frame: Option<&SketchFrame>,
+    total: &mut usize,
+) -> Result<(), String> {
+    if let Some(frame) = frame {
+        let extent = frame.extent_cm;
+        if !SKETCH_EXTENT_CM.contains(&extent) {
+            return Err(format!(
+                "a sketch drawn {extent} cm across, not between {} and {} cm",
+                SKETCH_EXTENT_CM.start(),
+                SKETCH_EXTENT_CM.end()
+            ));
+        }
+        if frame
+            .centre_cm
+            .iter()
+            .any(|c| !c.is_finite() || c.abs() > MAX_SKETCH_CENTRE_CM)
+        {
+            return Err(format!(
+                "a sketch centred at {:?} cm, more than {MAX_SKETCH_CENTRE_CM} cm out",
+                frame.centre_cm
+            ));
+        }
+    }
     if steps.len() > MAX_STROKE_STEPS {
         return Err(format!(
             "a sketch of {} steps, at most {MAX_STROKE_STEPS}",
@@ -130,8 +159,9 @@ fn check_instruction(instruction: &Instruction, strokes: &mut usize) -> Result<(
         ));
     }
     for (slot, state) in instruction.slots.iter().enumerate() {
-        if let SlotState::Sketch(steps) = state {
-            check_strokes(steps, strokes).map_err(|e| format!("slot {slot}: {e}"))?;
+        if let SlotState::Sketch(sketch) = state {
+            check_sketch(&sketch.steps, sketch.frame.as_ref(), strokes)
+                .map_err(|e| format!("slot {slot}: {e}"))?;
         }
     }
     check_reshapes(&instruction.reshapes)
@@ -172,9 +202,10 @@ fn check_edit(edit: &Edit, strokes: &mut usize) -> Result<(), String> {
         Edit::Sketch {
             slot,
             strokes: steps,
+            frame,
         } => {
             check_slot(*slot)?;
-            check_strokes(steps, strokes)
+            check_sketch(steps, frame.as_ref(), strokes)
         }
         Edit::Prompt {
             text,
@@ -310,6 +341,10 @@ mod tests {
         d.history.push(Edit::Sketch {
             slot: 3,
             strokes: vec![[0.5, -0.25, 0.0], [-0.5, 0.25, 1.0]],
+            frame: Some(SketchFrame {
+                centre_cm: [0.0, -40.0],
+                extent_cm: 60.0,
+            }),
         });
         d.history.push(Edit::Prompt {
             text: "make it a dress".into(),
@@ -327,9 +362,24 @@ mod tests {
             d.history.push(Edit::Sketch {
                 slot: 1,
                 strokes: vec![[f32::NAN, 0.0, 1.0]],
+                frame: None,
             })
         });
         assert!(r.starts_with("edit 0: sketch step 0 moves"), "{r}");
+        let r = reason(|d| {
+            d.history.push(Edit::Sketch {
+                slot: 1,
+                strokes: vec![[0.5, 0.0, 1.0]],
+                frame: Some(SketchFrame {
+                    centre_cm: [0.0, 0.0],
+                    extent_cm: 0.0,
+                }),
+            })
+        });
+        assert_eq!(
+            r,
+            "edit 0: a sketch drawn 0 cm across, not between 0.5 and 500 cm"
+        );
         let r = reason(|d| {
             d.history.push(Edit::Prompt {
                 text: "x".into(),

@@ -199,6 +199,10 @@ mod tests {
         d.history.push(Edit::Sketch {
             slot: 9,
             strokes: vec![[0.125, -0.5, 0.0], [0.3, 0.1, 0.0], [-0.425, 0.4, 1.0]],
+            frame: Some(crate::SketchFrame {
+                centre_cm: [4.5, -30.25],
+                extent_cm: 52.0,
+            }),
         });
         d.history.push(Edit::ClearSketch { slot: 9 });
         d.history.undo();

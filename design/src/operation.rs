@@ -44,7 +44,7 @@ mod tests {
 
     #[test]
     fn garment_sets_exactly_its_slots_and_keeps_sketches() {
-        let sketch = SlotState::Sketch(vec![[0.5, 0.0, 1.0]]);
+        let sketch = SlotState::Sketch(crate::Sketch::shape(vec![[0.5, 0.0, 1.0]]));
         let start = Instruction::all_text().with_slot(9, sketch.clone());
         let skirt = SlotOperation::Garment("skirt_2_panels".into()).apply(&start);
         let on: Vec<usize> = (0..skirt.slots.len())

@@ -42,30 +42,37 @@ pub fn outline_polyline(edges: &[f32], edge_mask: &[bool]) -> Vec<[f32; 2]> {
 /// side is 1; the first step moves from the centre to the first point, and only the last step
 /// lifts the pen. `None` when the drawing has no extent.
 pub fn strokes_from_polyline(points: &[[f32; 2]]) -> Option<Vec<[f32; STROKE_STEP]>> {
-    let finite: Vec<[f32; 2]> = points
-        .iter()
-        .copied()
-        .filter(|p| p[0].is_finite() && p[1].is_finite())
-        .collect();
-    let (min, max) = finite.iter().fold(
-        ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]),
-        |(lo, hi), p| {
-            (
-                [lo[0].min(p[0]), lo[1].min(p[1])],
-                [hi[0].max(p[0]), hi[1].max(p[1])],
-            )
-        },
-    );
-    let extent = (max[0] - min[0]).max(max[1] - min[1]);
-    if finite.len() < 2 || extent.is_nan() || extent <= 1e-6 {
-        return None;
+    strokes_in_steps(points, SKETCH_STEPS)
+}
+
+/// `steps` (stroke steps of any count, as [`strokes_from_polyline`] writes them) as the
+/// [`SKETCH_STEPS`] steps the sketch encoder reads: the same closed silhouette resampled. `None`
+/// when it has no extent.
+pub fn encoder_steps(steps: &[[f32; STROKE_STEP]]) -> Option<Vec<[f32; STROKE_STEP]>> {
+    if steps.len() == SKETCH_STEPS {
+        return Some(steps.to_vec());
     }
-    let centre = [(min[0] + max[0]) / 2.0, (min[1] + max[1]) / 2.0];
+    let mut at = [0.0f32, 0.0];
+    let points: Vec<[f32; 2]> = steps
+        .iter()
+        .map(|s| {
+            at = [at[0] + s[0], at[1] + s[1]];
+            at
+        })
+        .collect();
+    strokes_from_polyline(&points)
+}
+
+/// [`strokes_from_polyline`] with `count` steps: a finer record of a drawing (for drawing the
+/// panel along it) than the encoder reads.
+pub fn strokes_in_steps(points: &[[f32; 2]], count: usize) -> Option<Vec<[f32; STROKE_STEP]>> {
+    let (centre, extent) = drawing_box(points)?;
+    let finite = finite_points(points);
     let unit: Vec<[f32; 2]> = finite
         .iter()
         .map(|p| [(p[0] - centre[0]) / extent, (p[1] - centre[1]) / extent])
         .collect();
-    let resampled = resample_closed(&unit, SKETCH_STEPS);
+    let resampled = resample_closed(&unit, count.max(3));
     let mut previous = [0.0f32, 0.0];
     let mut steps: Vec<[f32; STROKE_STEP]> = resampled
         .iter()
@@ -79,6 +86,36 @@ pub fn strokes_from_polyline(points: &[[f32; 2]]) -> Option<Vec<[f32; STROKE_STE
         last[2] = 1.0;
     }
     Some(steps)
+}
+
+/// The centre of the bounding box of a drawing's finite points and the box's larger side, in the
+/// drawing's units: what [`strokes_from_polyline`] divides out. `None` when the drawing has no
+/// extent.
+pub fn drawing_box(points: &[[f32; 2]]) -> Option<([f32; 2], f32)> {
+    let finite = finite_points(points);
+    let (min, max) = finite.iter().fold(
+        ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    );
+    let extent = (max[0] - min[0]).max(max[1] - min[1]);
+    if finite.len() < 2 || extent.is_nan() || extent <= 1e-6 {
+        return None;
+    }
+    Some(([(min[0] + max[0]) / 2.0, (min[1] + max[1]) / 2.0], extent))
+}
+
+/// The points of a drawing whose coordinates are both finite.
+fn finite_points(points: &[[f32; 2]]) -> Vec<[f32; 2]> {
+    points
+        .iter()
+        .copied()
+        .filter(|p| p[0].is_finite() && p[1].is_finite())
+        .collect()
 }
 
 /// `count` points evenly spaced by arc length along the closed polyline `points`.
@@ -192,6 +229,20 @@ mod tests {
             reach = reach.max(at[0].abs()).max(at[1].abs());
         }
         assert!((reach - 0.5).abs() < 0.02, "{reach}");
+        // A finer record reads back as the same encoder steps.
+        let fine = strokes_in_steps(&points, 4 * SKETCH_STEPS).unwrap();
+        let coarse = encoder_steps(&fine).unwrap();
+        assert_eq!(coarse.len(), SKETCH_STEPS);
+        for (a, b) in strokes.iter().zip(&coarse) {
+            assert!(
+                (a[0] - b[0]).abs() < 0.02 && (a[1] - b[1]).abs() < 0.02,
+                "{a:?} {b:?}"
+            );
+        }
+        // What was divided out: the 2 x 2 square at 30 times, from (5, -7).
+        let (centre, extent) = drawing_box(&points).unwrap();
+        assert!((centre[0] - 35.0).abs() < 1e-4 && (centre[1] - 23.0).abs() < 1e-4);
+        assert!((extent - 60.0).abs() < 1e-4, "{extent}");
         // The same shape at another size and place gives the same strokes.
         let small: Vec<[f32; 2]> = points.iter().map(|p| [p[0] / 10.0, p[1] / 10.0]).collect();
         let again = strokes_from_polyline(&small).unwrap();

@@ -1,9 +1,10 @@
 //! A panel's outline fitted to a drawn silhouette, keeping its edges (so its stitches), and the
 //! fidelity of an outline to a silhouette.
 //!
-//! The fit: the silhouette is oriented as the panel's loop, centred on the panel's bounding box
-//! and scaled so that its larger side is the panel's larger side (the sketch gives the shape, the
-//! panel keeps its size). Both loops are resampled by arc length and the silhouette turned (a
+//! The fit: the silhouette is taken as drawn, in cm in the panel's frame ([`fit_as_drawn`]), or,
+//! when only its shape is known, centred on the panel's bounding box and scaled so that its
+//! larger side is the panel's larger side ([`fit_to_silhouette`]: the panel keeps its size); it is
+//! oriented as the panel's loop. Both loops are resampled by arc length and the silhouette turned (a
 //! cyclic shift) to where it lies closest to the panel; each corner of the panel then moves to the
 //! silhouette's point at the corner's share of the loop's length, and each edge follows the piece
 //! of silhouette between its corners: straight where that piece is, else the cubic through its
@@ -59,25 +60,46 @@ impl std::fmt::Display for SketchFitError {
 /// `panel` reshaped along the closed `silhouette` (any size and place: it is fitted to the
 /// panel's bounding box), with the same vertices, edges and placement in 3D.
 pub fn fit_to_silhouette(panel: &Panel, silhouette: &[Point]) -> Result<Panel, SketchFitError> {
+    let mut sketch = usable_points(silhouette)?;
+    // The silhouette in the panel's place and size.
+    let extent = |r: Rect| r.width().max(r.height());
+    let (sketch_box, panel_box) = (points_bounds(&sketch), points_bounds(&panel.flatten(0.05)));
+    let scale = extent(panel_box) / extent(sketch_box);
+    let (from, to) = (sketch_box.center(), panel_box.center());
+    for p in &mut sketch {
+        *p = to + (*p - from) * scale;
+    }
+    fit_in_place(panel, sketch)
+}
+
+/// `panel` reshaped along the closed `silhouette` as it lies, in cm in the panel's own frame
+/// (drawn over the panel as a guide: its size and place count), with the same vertices, edges
+/// and placement in 3D.
+pub fn fit_as_drawn(panel: &Panel, silhouette: &[Point]) -> Result<Panel, SketchFitError> {
+    fit_in_place(panel, usable_points(silhouette)?)
+}
+
+/// The finite, distinct points of a silhouette, refused when they enclose no area.
+fn usable_points(silhouette: &[Point]) -> Result<Vec<Point>, SketchFitError> {
     let mut sketch: Vec<Point> = silhouette
         .iter()
         .copied()
         .filter(|p| p.x.is_finite() && p.y.is_finite())
         .collect();
     sketch.dedup_by(|a, b| a.distance(*b) < 1e-9);
-    let sketch_box = points_bounds(&sketch);
-    let panel_loop = panel.flatten(0.05);
-    let panel_box = points_bounds(&panel_loop);
-    let extent = |r: Rect| r.width().max(r.height());
-    if sketch.len() < 3 || extent(sketch_box) < 1e-9 || polygon_signed_area(&sketch).abs() < 1e-12 {
+    let r = points_bounds(&sketch);
+    if sketch.len() < 3
+        || r.width().max(r.height()) < 1e-9
+        || polygon_signed_area(&sketch).abs() < 1e-12
+    {
         return Err(SketchFitError::TooSmall);
     }
-    // 1. The silhouette in the panel's place and size, going round the same way.
-    let scale = extent(panel_box) / extent(sketch_box);
-    let (from, to) = (sketch_box.center(), panel_box.center());
-    for p in &mut sketch {
-        *p = to + (*p - from) * scale;
-    }
+    Ok(sketch)
+}
+
+/// `panel` drawn along `sketch`, a silhouette already in the panel's frame.
+fn fit_in_place(panel: &Panel, mut sketch: Vec<Point>) -> Result<Panel, SketchFitError> {
+    // 1. The silhouette going round the same way as the panel.
     if polygon_signed_area(&sketch).signum() != panel.signed_area().signum() {
         sketch.reverse();
     }
@@ -344,6 +366,28 @@ mod tests {
         assert_eq!(
             fit_to_silhouette(&panel, &[Point::ZERO, Point::new(1.0, 0.0)]),
             Err(SketchFitError::TooSmall)
+        );
+    }
+
+    #[test]
+    fn a_sketch_drawn_over_the_panel_keeps_its_size_and_place() {
+        // The 40 x 60 rectangle from the origin, drawn half as long again upwards.
+        let panel = Panel::rectangle(40.0, 60.0);
+        let drawn: Vec<Point> = [(0.0, 0.0), (40.0, 0.0), (40.0, 90.0), (0.0, 90.0)]
+            .map(|(x, y)| Point::new(x, y))
+            .to_vec();
+        let fitted = fit_as_drawn(&panel, &drawn).unwrap();
+        let r = fitted.bounding_box();
+        for (got, want) in [(r.x0, 0.0), (r.y0, 0.0), (r.x1, 40.0), (r.y1, 90.0)] {
+            assert!((got - want).abs() < 0.5, "{r:?}");
+        }
+        assert_eq!(fitted.edges.len(), 4);
+        // Shape only, the same drawing keeps the panel's 60 cm.
+        let shaped = fit_to_silhouette(&panel, &drawn).unwrap().bounding_box();
+        assert!((shaped.height() - 60.0).abs() < 0.5, "{shaped:?}");
+        assert!(
+            (shaped.width() - 40.0 * 60.0 / 90.0).abs() < 0.5,
+            "{shaped:?}"
         );
     }
 

@@ -23,7 +23,7 @@ pub use pattern_predictor::{
 };
 pub use reshaping::{apply_reshapes, panel_length, reshaped_part_of};
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
-pub use sketching::apply_sketches;
+pub use sketching::{apply_sketches, drawn_sketch};
 pub use stage::{Stage, no_pause};
 
 /// The device the network runs on (flex on the CPU, wgpu/WebGPU on the GPU).
