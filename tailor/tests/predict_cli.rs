@@ -223,7 +223,8 @@ fn quantized_weights_are_about_half_the_file_and_still_predict_the_tee() {
 
 #[test]
 fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
-    // A front with a V neck, drawn as two strokes in cm (y up).
+    // A front with a V neck, 56 cm wide and 62 cm long, drawn as two strokes in cm (y up) over
+    // the predicted front, which is centred on its box.
     let sketch = [
         vec![
             [0.0, 0.0],
@@ -239,7 +240,13 @@ fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
             [12.0, 62.0],
             [6.0, 45.0],
         ],
-    ];
+    ]
+    .map(|stroke| {
+        stroke
+            .iter()
+            .map(|[x, y]| [x - 28.0, y - 31.0])
+            .collect::<Vec<_>>()
+    });
     let strokes = scratch("v-neck.json");
     std::fs::write(&strokes, serde_json::to_string(&sketch).unwrap()).unwrap();
     let silhouette: Vec<kurbo::Point> = sketch
@@ -247,12 +254,15 @@ fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
         .iter()
         .map(|p| kurbo::Point::new(p[0], p[1]))
         .collect();
-    let front_iou = |file: &Path| {
+    let front = |file: &Path| {
         let text = std::fs::read_to_string(file).unwrap();
         let pattern = pattern::Pattern::from_json(&text).unwrap();
         let apart = pattern::stitch_mismatches(&pattern, pattern::seam_truing::TRUE_WITHIN_CM);
         assert!(apart.is_empty(), "stitched edges match: {apart:?}");
-        pattern::sketch_fit::silhouette_iou(&pattern.panels["top_front"], &silhouette)
+        let front = &pattern.panels["top_front"];
+        let r = front.bounding_box();
+        let iou = pattern::sketch_fit::silhouette_iou(front, &silhouette);
+        (iou, [r.width(), r.height()])
     };
     let (plain, sketched) = (scratch("plain.json"), scratch("sketched.json"));
     let out = tailor(&[
@@ -277,10 +287,15 @@ fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
         stderr.contains("top_front drawn along its sketch"),
         "{stderr}"
     );
-    let (before, after) = (front_iou(&plain), front_iou(&sketched));
+    let ((before, plain_size), (after, size)) = (front(&plain), front(&sketched));
     assert!(
         after >= 0.85 && after > before + 0.05,
         "the front's IoU with the sketch: {before:.3} unsketched, {after:.3} sketched"
+    );
+    // The front is as large as it was drawn.
+    assert!(
+        (size[0] - 56.0).abs() < 1.5 && (size[1] - 62.0).abs() < 1.5,
+        "the sketched front is {size:.1?} cm, drawn 56 x 62 (unsketched {plain_size:.1?})"
     );
     let out = tailor(&["validate", sketched.to_str().unwrap()]);
     assert!(

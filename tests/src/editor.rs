@@ -231,6 +231,42 @@ impl EditorPage {
         value.as_str().map(str::to_string)
     }
 
+    /// The sketch pad's guide (the chosen slot's panel as shown), as fractions of the pad, y
+    /// down; empty when the slot has no panel.
+    pub async fn sketch_guide(&self) -> Vec<[f64; 2]> {
+        let value = self
+            .script(
+                r##"const g = document.getElementById("sketch-canvas").dataset.guide;
+                   return g ? JSON.parse(g) : [];"##,
+            )
+            .await;
+        serde_json::from_value(value).unwrap()
+    }
+
+    /// Draws one stroke through `points` (fractions of the pad, y down) on the sketch pad with
+    /// the pointer, and waits until the pad holds it.
+    pub async fn draw_on_sketch_pad(&self, points: &[[f64; 2]]) {
+        let count = points.len();
+        let points = serde_json::to_string(points).unwrap();
+        self.script(&format!(
+            r##"const c = document.getElementById("sketch-canvas");
+               const r = c.getBoundingClientRect();
+               const at = ([x, y]) => ({{ clientX: r.left + x * r.width, clientY: r.top + y * r.height,
+                                          pointerId: 1, bubbles: true }});
+               const points = {points};
+               c.dispatchEvent(new PointerEvent("pointerdown", at(points[0])));
+               for (const p of points.slice(1)) c.dispatchEvent(new PointerEvent("pointermove", at(p)));
+               c.dispatchEvent(new PointerEvent("pointerup", at(points[points.length - 1])));
+               return true;"##
+        ))
+        .await;
+        let count = format!(
+            r##"const n = document.getElementById("sketch-canvas").dataset.points;
+               return n === "{count}" ? n : null;"##
+        );
+        wait_for_value(self.client(), &count, Duration::from_secs(10)).await;
+    }
+
     /// Chooses `file` in the file picker, as a user would.
     pub async fn upload(&self, file: &Path) {
         self.client()

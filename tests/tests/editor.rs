@@ -409,9 +409,40 @@ e2e::in_both_modes!(
     cpu_each_broken_scan_gives_its_message
 );
 
+/// The extent (width, height) in cm of an outline on the sheet (SVG path data, cm).
+fn outline_size(d: &str) -> (f64, f64) {
+    let r = kurbo::Shape::bounding_box(&kurbo::BezPath::from_svg(d).expect("an SVG path"));
+    (r.width(), r.height())
+}
+
+/// The length in cm, on `panel`'s side, of its stitched edges sewn to `other`.
+async fn shared_seam_length(page: &EditorPage, panel: &str, other: &str) -> f64 {
+    let value = page
+        .script(&format!(
+            r##"const edges = name => [...document.querySelectorAll(
+                     `#pattern-svg g[data-panel='${{name}}'] path.edge.stitched`)];
+               const theirs = new Set(edges("{other}").map(e => e.dataset.stitch));
+               return edges("{panel}").filter(e => theirs.has(e.dataset.stitch))
+                 .reduce((sum, e) => sum + parseFloat(e.dataset.lengthCm), 0);"##
+        ))
+        .await;
+    value.as_f64().expect("a length")
+}
+
+/// Every panel's outline on the sheet, by name.
+async fn outlines(page: &EditorPage) -> Vec<(String, Option<String>)> {
+    let mut all = Vec::new();
+    for (name, _) in page.panels().await {
+        let outline = page.outline(&name).await;
+        all.push((name, outline));
+    }
+    all
+}
+
 async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
     page.open_sample("tee", TEE_SLOTS.len()).await;
+    let first = outlines(&page).await;
     page.click("#pattern-svg g[data-panel='top_back'] .sewing-line")
         .await;
     let chosen = page
@@ -422,24 +453,14 @@ async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: Comput
         Some("2"),
         "selecting a panel picks its slot"
     );
+    assert!(
+        page.sketch_guide().await.len() >= 3,
+        "the pad shows the back as its guide"
+    );
     let before = page.outline("top_back").await.unwrap();
-    let drawn = page
-        .script(
-            r##"const c = document.getElementById("sketch-canvas");
-               const r = c.getBoundingClientRect();
-               const at = (x, y) => ({ clientX: r.left + x * r.width, clientY: r.top + y * r.height,
-                                       pointerId: 1, bubbles: true });
-               const corners = [[0.2, 0.1], [0.8, 0.1], [0.9, 0.9], [0.1, 0.9], [0.2, 0.1]];
-               c.dispatchEvent(new PointerEvent("pointerdown", at(...corners[0])));
-               for (const p of corners.slice(1)) c.dispatchEvent(new PointerEvent("pointermove", at(...p)));
-               c.dispatchEvent(new PointerEvent("pointerup", at(...corners[4])));
-               return true;"##,
-        )
-        .await;
-    assert_eq!(drawn.as_bool(), Some(true));
-    let points = r##"const n = document.getElementById("sketch-canvas").dataset.points;
-                     return n === "5" ? n : null;"##;
-    wait_for_value(page.client(), points, Duration::from_secs(10)).await;
+    // A trapezoid over the pad, wider at the bottom (y down).
+    let corners = [[0.2, 0.1], [0.8, 0.1], [0.9, 0.9], [0.1, 0.9], [0.2, 0.1]];
+    page.draw_on_sketch_pad(&corners).await;
     page.click_and_repredict("#sketch-apply").await;
     let sketch_is = |state: &str| {
         format!(
@@ -453,9 +474,10 @@ async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: Comput
     let sketched = page.outline("top_back").await.unwrap();
     // The back drawn as sketched: its outline on the sheet against the pad's corners (both with
     // y down), each scaled to its bounding box.
-    let drawn: Vec<kurbo::Point> = [[0.2, 0.1], [0.8, 0.1], [0.9, 0.9], [0.1, 0.9]]
-        .map(|[x, y]| kurbo::Point::new(x, y))
-        .to_vec();
+    let drawn: Vec<kurbo::Point> = corners[..4]
+        .iter()
+        .map(|[x, y]| kurbo::Point::new(*x, *y))
+        .collect();
     let iou = |d: &str| {
         let path = kurbo::BezPath::from_svg(d).expect("the sewing line is an SVG path");
         pattern::sketch_fit::shape_iou(&pattern::geometry::flatten_path(&path, 0.05), &drawn)
@@ -468,9 +490,11 @@ async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: Comput
     assert_seams_trued(&page, 12, "the tee with a sketched back").await;
     page.click_and_repredict("#undo").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
-    // Undo asks for the tee's slots by text, not every slot as the first prediction did, so the
-    // outline is predicted anew rather than restored.
-    assert_eq!(page.slots().await, TEE_SLOTS);
+    assert_eq!(
+        outlines(&page).await,
+        first,
+        "undo shows the first prediction again, every outline as it was"
+    );
     page.click_and_repredict("#redo").await;
     wait_for_value(page.client(), &is_sketched, Duration::from_secs(10)).await;
     assert_eq!(page.outline("top_back").await.unwrap(), sketched);
@@ -478,6 +502,64 @@ async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: Comput
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
     page.close().await;
 }
+
+async fn a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows(mode: ComputeMode) {
+    let page = EditorPage::open(mode).await;
+    page.open_sample("tee", TEE_SLOTS.len()).await;
+    let first = outlines(&page).await;
+    let size = async |name: &str| outline_size(&page.outline(name).await.unwrap());
+    let (sleeve, mirror) = (size("sleeve_lf").await, size("sleeve_rf").await);
+    let sewn_along = shared_seam_length(&page, "sleeve_lb", "sleeve_lf").await;
+    page.click("#pattern-svg g[data-panel='sleeve_lf'] .sewing-line")
+        .await;
+    // The tee's front sleeve runs along its panel's x, from the armhole at the right of the
+    // guide to the cuff at its left: the guide drawn again with its cuff 60% further out.
+    let guide = page.sketch_guide().await;
+    assert!(guide.len() >= 3, "the pad shows the sleeve as its guide");
+    let right = guide.iter().map(|p| p[0]).fold(f64::MIN, f64::max);
+    let mut drawn: Vec<[f64; 2]> = guide
+        .iter()
+        .map(|&[x, y]| [right - (right - x) * 1.6, y])
+        .collect();
+    drawn.push(drawn[0]);
+    page.draw_on_sketch_pad(&drawn).await;
+    page.click_and_repredict("#sketch-apply").await;
+    let (sleeve_after, mirror_after) = (size("sleeve_lf").await, size("sleeve_rf").await);
+    // The sleeve is as long as it was drawn; its cuff as wide as before.
+    let grown = sleeve_after.0 - sleeve.0;
+    assert!(
+        (sleeve_after.0 / sleeve.0 - 1.6).abs() < 0.1 && (sleeve_after.1 - sleeve.1).abs() < 1.0,
+        "the sleeve drawn 1.6 times as long: {sleeve:.1?} cm -> {sleeve_after:.1?} cm"
+    );
+    // The back half's seams with it, along the sleeve's length, grow with it; the right sleeve,
+    // its mirror image, grows as much.
+    let (seams, seams_after) = (
+        sewn_along,
+        shared_seam_length(&page, "sleeve_lb", "sleeve_lf").await,
+    );
+    assert!(
+        seams_after - seams > 0.7 * grown,
+        "the back half's seams with the sleeve follow its {grown:.1} cm: {seams:.1} -> {seams_after:.1} cm"
+    );
+    assert!(
+        (mirror_after.0 - mirror.0 - grown).abs() < 1.0,
+        "the right sleeve grows as the left: {mirror:.1?} -> {mirror_after:.1?} cm, the left by {grown:.1} cm"
+    );
+    assert_seams_trued(&page, 12, "the tee with a longer sleeve").await;
+    page.click_and_repredict("#undo").await;
+    assert_eq!(
+        outlines(&page).await,
+        first,
+        "undo shows the first prediction again, every outline as it was"
+    );
+    page.close().await;
+}
+
+e2e::in_both_modes!(
+    a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows:
+    webgpu_a_sleeve_drawn_longer_grows_and_its_partner_follows,
+    cpu_a_sleeve_drawn_longer_grows_and_its_partner_follows
+);
 
 e2e::in_both_modes!(
     a_sketched_panel_follows_its_sketch_and_undo_takes_it_back:

@@ -276,6 +276,15 @@ pub fn Editor() -> impl IntoView {
         }
     });
 
+    // The chosen slot's panel as shown, the sketch pad's guide.
+    let sketch_guide = Signal::derive(move || {
+        let slot = sketch_slot.get();
+        shown.with(|s| {
+            let s = s.as_ref()?;
+            let (name, _) = s.panel_slots.iter().find(|(_, at)| *at == slot)?;
+            s.pattern.panels.get(name).map(|panel| panel.flatten(0.1))
+        })
+    });
     let points = Signal::derive(move || {
         state.with(|s| s.scan().map(|s| Arc::clone(&s.points)).unwrap_or_default())
     });
@@ -312,7 +321,7 @@ pub fn Editor() -> impl IntoView {
                     <HistoryButtons can_undo=can_undo can_redo=can_redo on_undo=on_undo on_redo=on_redo />
                     <PromptBox enabled=enabled on_edit=on_edit />
                     <SlotToggles instruction=instruction on_edit=on_edit />
-                    <SketchPad enabled=enabled chosen=sketch_slot on_edit=on_edit />
+                    <SketchPad enabled=enabled chosen=sketch_slot guide=sketch_guide on_edit=on_edit />
                     <ShareLink enabled=enabled link=link on_copy=on_copy />
                     <ExportButtons shown=Signal::from(shown) settings=settings png_dpi=png_dpi stem=stem message=message />
                 </div>
@@ -333,13 +342,33 @@ async fn draw_laps(watch: &Stopwatch) {
     watch.lap("paint");
 }
 
-/// Decodes the open scan again under `instruction`; only the latest re-prediction lands.
+/// Decodes the open scan again under `instruction`, only the latest re-prediction landing; or,
+/// when it is the design's first instruction, shows the first prediction again.
 fn repredict(
     state: RwSignal<EditorState, LocalStorage>,
     progress: RwSignal<Progress>,
     message: RwSignal<Option<Message>>,
     instruction: Instruction,
 ) {
+    if state.with_untracked(|s| s.shows_first_prediction(&instruction)) {
+        // Shown after the browser has drawn the working state, as a decoding would be; unless
+        // another edit came meanwhile.
+        progress.set(Progress::Working(Step::Predicting));
+        leptos::task::spawn_local(async move {
+            yield_to_browser().await;
+            if state.with_untracked(|s| s.instruction().as_ref() == Some(&instruction)) {
+                state.update(|s| {
+                    s.restore_first(&instruction);
+                });
+                progress.set(Progress::Ready(
+                    "The first prediction, shown again: the design is back to its first \
+                     instruction."
+                        .into(),
+                ));
+            }
+        });
+        return;
+    }
     let run = state
         .try_update_untracked(|s| s.begin_reprediction(instruction))
         .flatten();

@@ -13,6 +13,9 @@ use crate::scan_source::OpenedScan;
 struct Editing {
     design: Design,
     panel_slots: Vec<(String, usize)>,
+    /// The pattern the scan was first predicted as (none for a design from a link): what the
+    /// design's first instruction shows again, after an undo back to it.
+    first: Option<SlottedPattern>,
 }
 
 /// A re-prediction to run: its ticket and the instruction.
@@ -58,9 +61,10 @@ impl EditorState {
             design: Design::new(
                 scan.name.clone(),
                 Instruction::from_active(&active),
-                prediction.pattern,
+                prediction.pattern.clone(),
             ),
-            panel_slots: prediction.panel_slots,
+            panel_slots: prediction.panel_slots.clone(),
+            first: Some(prediction),
         });
         self.encoded = true;
         self.scan = Some(scan);
@@ -83,6 +87,7 @@ impl EditorState {
         self.editing = Some(Editing {
             design,
             panel_slots,
+            first: None,
         });
     }
 
@@ -119,6 +124,34 @@ impl EditorState {
             ticket: self.decoding,
             instruction,
         })
+    }
+
+    /// Whether `instruction` shows the first prediction: it is the design's first instruction,
+    /// and the design was predicted from its scan.
+    pub fn shows_first_prediction(&self, instruction: &Instruction) -> bool {
+        self.editing
+            .as_ref()
+            .is_some_and(|e| e.first.is_some() && *instruction == e.design.initial)
+    }
+
+    /// Shows the first prediction again when `instruction` is the design's first one (an undo
+    /// back to it, or a slot switched back): the network's first answer is the pattern it gave,
+    /// and decoding it anew under the voted slots would give a slightly different one. Any
+    /// re-prediction under way is dropped. Returns whether it did.
+    pub fn restore_first(&mut self, instruction: &Instruction) -> bool {
+        if !self.shows_first_prediction(instruction) {
+            return false;
+        }
+        let Some(e) = &mut self.editing else {
+            return false;
+        };
+        let Some(first) = &e.first else {
+            return false;
+        };
+        e.design.pattern = first.pattern.clone();
+        e.panel_slots = first.panel_slots.clone();
+        self.decoding += 1;
+        true
     }
 
     /// Whether the re-prediction of `ticket` is still the latest.
@@ -265,5 +298,40 @@ mod tests {
         state.restore(design);
         assert!(!state.is_latest_reprediction(run.ticket));
         assert!(state.begin_reprediction(instruction).is_none());
+    }
+
+    #[wasm_bindgen_test]
+    fn undoing_back_to_the_first_instruction_shows_the_first_prediction_exactly() {
+        let mut state = EditorState::default();
+        let design = shared_tee();
+        let scan = OpenedScan::new(
+            &ScanSource::Sample("tee"),
+            FrameChoice::default(),
+            vec![[0.0; 3]; 4],
+            Vec::new(),
+            String::new(),
+        );
+        let first = SlottedPattern {
+            panel_slots: slots_by_panel_name(&design.pattern),
+            pattern: design.pattern.clone(),
+        };
+        state.open(scan, first.clone());
+        state.edit(Edit::Toggle { slot: 0, on: false });
+        let edited = state.instruction().unwrap();
+        assert!(
+            !state.restore_first(&edited),
+            "an edited instruction is decoded"
+        );
+        let run = state.begin_reprediction(edited).unwrap();
+        let mut other = first.clone();
+        other.pattern.panels.remove("top_front");
+        state.repredicted(other);
+        state.undo();
+        assert!(state.restore_first(&state.instruction().unwrap()));
+        assert!(!state.is_latest_reprediction(run.ticket));
+        assert_eq!(state.design().unwrap().pattern, first.pattern);
+        // A design from a link has no first prediction to show.
+        state.restore(shared_tee());
+        assert!(!state.restore_first(&state.instruction().unwrap()));
     }
 }

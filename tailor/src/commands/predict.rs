@@ -15,7 +15,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
-use design::{Instruction, SlotState, interpret};
+use design::{Instruction, Sketch, SlotState, interpret};
 use futures_executor::block_on;
 use pattern::export::svg::{SvgOptions, to_svg};
 use predict::{
@@ -124,7 +124,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let sketches = args
         .sketches
         .iter()
-        .map(|s| Ok((s.slot, s.read_steps()?)))
+        .map(|s| Ok((s.slot, s.read_sketch()?)))
         .collect::<Result<Vec<_>>>()?;
     let predictor = load_predictor(args.weights.as_deref())?.with_outline_source(source);
     let result = predict_mesh(
@@ -181,20 +181,20 @@ pub struct ScanPrediction {
 }
 
 /// The pattern of a read scan: the network's vote, then, given a prompt or sketches (slot and
-/// stroke steps), the instruction they make of that first result decoded from the cached
+/// sketch), the instruction they make of that first result decoded from the cached
 /// encoding.
 pub fn predict_mesh(
     predictor: &PatternPredictor,
     mesh: &ScanMesh,
     seed: u64,
     prompt: Option<&str>,
-    sketches: &[(usize, Vec<[f32; 3]>)],
+    sketches: &[(usize, Sketch)],
 ) -> Result<ScanPrediction> {
     let (scan, predicted) = block_on(predictor.predict_cloud(&scan_cloud(mesh, seed), no_pause))?;
     let active = predicted.active_slots();
     let sketched = |instruction: Instruction| {
-        sketches.iter().fold(instruction, |i, (slot, steps)| {
-            i.with_slot(*slot, SlotState::Sketch(steps.clone()))
+        sketches.iter().fold(instruction, |i, (slot, sketch)| {
+            i.with_slot(*slot, SlotState::Sketch(sketch.clone()))
         })
     };
     let Some(text) = prompt else {

@@ -2,14 +2,16 @@
 //!
 //! STROKES.json is a list of strokes, each a list of `[x, y]` points in cm in the panel's own
 //! frame (y up), as the page's pad shows the panel: `[[[0, 0], [40, 0], [35, 60]], [[5, 60], [0, 0]]]`.
-//! The strokes are joined in order into one closed silhouette; its shape counts, not its size or
-//! place (the panel keeps its size).
+//! The strokes are joined in order into one closed silhouette, and the panel is drawn along it as
+//! it lies: its size and place count (the panel predicted without the sketch is centred on its
+//! bounding box, so a drawing centred on the origin sits where that panel sat).
 
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
+use design::Sketch;
 use pattern::classes::panel_classes;
-use predict::strokes_from_polyline;
+use predict::drawn_sketch;
 
 /// One `--sketch` argument: the slot drawn and the file of its strokes.
 #[derive(Clone, Debug)]
@@ -44,8 +46,8 @@ impl SketchArg {
         })
     }
 
-    /// The sketch as the network's stroke steps.
-    pub fn read_steps(&self) -> Result<Vec<[f32; 3]>> {
+    /// The sketch: the network's stroke steps and the size and place it was drawn at.
+    pub fn read_sketch(&self) -> Result<Sketch> {
         let text = std::fs::read_to_string(&self.path)
             .with_context(|| format!("reading the sketch {}", self.path.display()))?;
         let strokes: Vec<Vec<[f32; 2]>> = serde_json::from_str(&text).with_context(|| {
@@ -62,7 +64,7 @@ impl SketchArg {
                 points.len()
             );
         }
-        strokes_from_polyline(&points)
+        drawn_sketch(&points)
             .with_context(|| format!("{}: the sketch has no extent", self.path.display()))
     }
 }

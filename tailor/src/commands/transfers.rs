@@ -10,7 +10,8 @@
 //! - `text_lengths`: the same, then the lengths of its sleeves, skirt and legs said in cm against
 //!   the `text` result, as a user who knows the target's measurements would ("sleeves 12 cm
 //!   longer");
-//! - `sketch`: every panel the target has sketched from its own outline, jittered as people draw.
+//! - `sketch`: every panel the target has sketched from its own outline, jittered as people draw,
+//!   over the pad's guide at the target panel's size give or take 10%.
 //!
 //! Per result, against the target's true panels: the shape IoU of each panel both have (outlines
 //! centred, in cm: [`centred_shape_iou`]), the target's slots the result lacks and the slots it
@@ -26,10 +27,11 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use design::garment_types::GARMENT_NAMES;
-use design::{Instruction, ReshapedPart, SlotState, interpret};
+use design::{Instruction, ReshapedPart, Sketch, SketchFrame, SlotState, interpret};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
 use pattern::Panel;
+use pattern::geometry::points_bounds;
 use pattern::metrics::centred_shape_iou;
 use pattern::sketch_fit::{silhouette_iou, silhouette_of_steps};
 use pattern::templates::UNSEEN_TYPES;
@@ -39,6 +41,7 @@ use rand_chacha::rand_core::{RngCore, SeedableRng};
 use serde::Serialize;
 use serde_json::{Value, json};
 use training::example_loader::split_items;
+use training::training_set::uniform;
 
 use super::eval::{TestItem, read_item};
 use crate::drape_back::median;
@@ -174,21 +177,42 @@ fn length_clauses(result: &PredictedPattern, target: &[TruthPanel]) -> Vec<Strin
         .collect()
 }
 
+/// How far off (a share, either way) a sketch's size is from the target panel's: people draw
+/// over the guide by eye.
+const DRAWN_SIZE_ERROR: f64 = 0.10;
+
 /// The instruction that sketches every panel `target` has from its own (jittered) outline, and
-/// switches every other slot off; a slot without an outline is asked for by text.
-fn sketch_instruction(target: &TestItem) -> Instruction {
+/// switches every other slot off; a slot without an outline is asked for by text. Each sketch is
+/// drawn as a user draws over the pad's guide: centred on it (the predicted panels are centred on
+/// their boxes) and as large as the target's panel, give or take [`DRAWN_SIZE_ERROR`] (drawn by
+/// `rng`).
+fn sketch_instruction(target: &TestItem, rng: &mut ChaCha8Rng) -> Instruction {
     let mut instruction = Instruction::from_active(&target.presence);
     for (slot, sketch) in target.sketches.iter().enumerate() {
-        if let (true, Some(steps)) = (target.presence[slot], sketch) {
-            instruction = instruction.with_slot(slot, SlotState::Sketch(steps.clone()));
-        }
+        let (true, Some(steps)) = (target.presence[slot], sketch) else {
+            continue;
+        };
+        let frame = target.truth.iter().find(|t| t.slot == slot).map(|t| {
+            let r = points_bounds(&t.panel.flatten(0.05));
+            let by_eye = 1.0 + DRAWN_SIZE_ERROR * (2.0 * f64::from(uniform(rng)) - 1.0);
+            SketchFrame {
+                centre_cm: [0.0, 0.0],
+                extent_cm: (r.width().max(r.height()) * by_eye) as f32,
+            }
+        });
+        let sketch = Sketch {
+            steps: steps.clone(),
+            frame,
+        };
+        instruction = instruction.with_slot(slot, SlotState::Sketch(sketch));
     }
     instruction
 }
 
-/// The four results of one pair: before, and after each way of personalizing.
+/// The four results of pair number `pair`: before, and after each way of personalizing.
 fn transfer(
     predictor: &PatternPredictor,
+    pair: usize,
     source: &TestItem,
     target: &TestItem,
 ) -> Result<[TransferScore; 4]> {
@@ -210,7 +234,9 @@ fn transfer(
     } else {
         said(&format!("{named}, {}", clauses.join(", ")))?
     };
-    let instruction = sketch_instruction(target);
+    // The drawing's own seed, apart from the pair's pick of target (seeded by the pair's number).
+    let mut by_eye = ChaCha8Rng::seed_from_u64((pair as u64) | (1 << 32));
+    let instruction = sketch_instruction(target, &mut by_eye);
     let sketch = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
     let mut sketch_score = score(&sketch, &target.truth);
     sketch_score.fidelity = instruction
@@ -218,11 +244,11 @@ fn transfer(
         .iter()
         .enumerate()
         .filter_map(|(slot, state)| {
-            let SlotState::Sketch(steps) = state else {
+            let SlotState::Sketch(drawn) = state else {
                 return None;
             };
             let (_, panel) = panels_by_slot(&sketch).find(|(s, _)| *s == slot)?;
-            Some(silhouette_iou(panel, &silhouette_of_steps(steps)))
+            Some(silhouette_iou(panel, &silhouette_of_steps(&drawn.steps)))
         })
         .collect();
     Ok([
@@ -324,8 +350,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
     }
     let bar = ProgressBar::new(pairs.len() as u64);
     let mut scored: Vec<(bool, [TransferScore; 4])> = Vec::new();
-    for &(source, target) in &pairs {
-        let scores = transfer(&predictor, &items[source], &items[target])
+    for (pair, &(source, target)) in pairs.iter().enumerate() {
+        let scores = transfer(&predictor, pair, &items[source], &items[target])
             .with_context(|| format!("the pair {source} -> {target}"))?;
         let unseen = UNSEEN_TYPES.contains(&items[target].garment_type.as_str());
         scored.push((unseen, scores));
