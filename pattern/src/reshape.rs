@@ -9,6 +9,7 @@
 use kurbo::{Point, Vec2};
 
 use crate::panel::Panel;
+use crate::pattern::Pattern;
 
 /// The share of a panel's length, from its top, that an edit leaves as it is.
 pub const KEPT_TOP_SHARE: f64 = 1.0 / 3.0;
@@ -170,6 +171,56 @@ pub fn panel_direction(panel: &Panel, world: [f64; 3]) -> Option<Vec2> {
     (d.hypot() > 1e-6).then(|| d.normalize())
 }
 
+/// The unit vector of panel `name`'s frame that points from its edges sewn to the panels
+/// `sewn_to` accepts into the panel, square to those edges' chord: from a sleeve's armhole
+/// towards its cuff. `None` when no such edge is sewn or the chord has no length.
+pub fn away_from_sewn_edges(
+    pattern: &Pattern,
+    name: &str,
+    sewn_to: impl Fn(&str) -> bool,
+) -> Option<Vec2> {
+    let panel = pattern.panels.get(name)?;
+    let sewn: Vec<(Point, Point)> = pattern
+        .stitches
+        .iter()
+        .filter_map(|s| {
+            let [a, b] = &s.sides;
+            let edge = if a.panel == name && sewn_to(&b.panel) {
+                a.edge
+            } else if b.panel == name && sewn_to(&a.panel) {
+                b.edge
+            } else {
+                return None;
+            };
+            let edge = panel.edges.get(edge)?;
+            Some((
+                *panel.vertices.get(edge.start())?,
+                *panel.vertices.get(edge.end())?,
+            ))
+        })
+        .collect();
+    // The edges run one way round the loop, so their chords add up to the whole seam's.
+    let chord = sewn.iter().fold(Vec2::ZERO, |sum, (a, b)| sum + (*b - *a));
+    if sewn.is_empty() || chord.hypot() < 1e-9 {
+        return None;
+    }
+    let seam_middle = sewn
+        .iter()
+        .fold(Vec2::ZERO, |sum, (a, b)| sum + a.to_vec2() + b.to_vec2())
+        / (2 * sewn.len()) as f64;
+    let centre = panel
+        .vertices
+        .iter()
+        .fold(Vec2::ZERO, |sum, v| sum + v.to_vec2())
+        / panel.vertices.len().max(1) as f64;
+    let square = Vec2::new(-chord.y, chord.x).normalize();
+    Some(if square.dot(centre - seam_middle) >= 0.0 {
+        square
+    } else {
+        -square
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -183,6 +234,34 @@ mod tests {
             Point::new(15.0, 30.0),
             Point::new(-15.0, 30.0),
         ])
+    }
+
+    #[test]
+    fn a_short_wide_sleeve_runs_from_its_armhole_not_along_its_longest_side() {
+        // The tee's front sleeve: 14 cm from the armhole (right, slanted) to the cuff (left),
+        // 47 cm round; sewn to the bodice along the armhole and to its back half along the rest.
+        let sleeve = Panel::polygon(
+            [(-7.0, -23.0), (7.0, -23.5), (3.0, 4.5), (-7.0, 23.5)]
+                .map(|(x, y)| Point::new(x, y))
+                .to_vec(),
+        );
+        let mut pattern = Pattern::default();
+        pattern.panels.insert("sleeve".into(), sleeve);
+        pattern.panels.insert("bodice".into(), skirt_panel());
+        pattern.panels.insert("back".into(), skirt_panel());
+        for (edge, other, their) in [(1, "bodice", 0), (0, "back", 2), (2, "back", 0)] {
+            pattern.stitches.push(crate::stitch::Stitch::new(
+                crate::stitch::StitchSide::new("sleeve", edge),
+                crate::stitch::StitchSide::new(other, their),
+            ));
+        }
+        let along = away_from_sewn_edges(&pattern, "sleeve", |p| p == "bodice").unwrap();
+        // Square to the armhole's chord (-4, 28), towards the cuff.
+        let expected = Vec2::new(-28.0, -4.0).normalize();
+        assert!((along - expected).hypot() < 1e-9, "{along:?}");
+        let length = Span::of(&pattern.panels["sleeve"], along).length();
+        assert!((length - 13.79).abs() < 0.01, "{length}");
+        assert!(away_from_sewn_edges(&pattern, "sleeve", |p| p == "hood").is_none());
     }
 
     #[test]

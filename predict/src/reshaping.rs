@@ -1,8 +1,8 @@
 //! A design's reshapes ("sleeves 10 cm longer", "knee-length skirt", "wider legs") applied to
 //! the predicted panels of their part, then the seams trued again.
 //!
-//! Each panel is changed along its own length: skirts, legs and bodices downwards, sleeves along
-//! their longest side, away from the body. A hem put at a landmark of the body ("knee-length")
+//! Each panel is changed along its own length: skirts, legs and bodices downwards, sleeves from
+//! their armhole towards their cuff. A hem put at a landmark of the body ("knee-length")
 //! finds the body from the garment: a bodice's top is at the templates' shoulder seam, a skirt's
 //! or trousers' top at their waist.
 
@@ -13,9 +13,10 @@ use pattern::body_landmarks::{
 };
 use pattern::classes::mirror_slot_pairs;
 use pattern::reshape::{
-    Span, hem_width, lengthen, longest_direction, panel_direction, scale_hem, width_below_top,
+    Span, away_from_sewn_edges, hem_width, lengthen, longest_direction, panel_direction, scale_hem,
+    width_below_top,
 };
-use pattern::{Panel, true_seams};
+use pattern::{Panel, Pattern, true_seams};
 
 use crate::pattern_predictor::PredictedPattern;
 
@@ -84,13 +85,13 @@ fn reshape(predicted: &mut PredictedPattern, r: &Reshape) -> Result<String, Stri
     let before = predicted.pattern.clone();
     let mut measured = Vec::new();
     for name in &names {
+        let along = length_direction(&predicted.pattern, &predicted.panel_slots, name, part)
+            .ok_or_else(|| format!("{name} lies across its own length"))?;
         let panel = predicted
             .pattern
             .panels
             .get_mut(name)
             .expect("a predicted slot's panel");
-        let along = length_direction(panel, part)
-            .ok_or_else(|| format!("{name} lies across its own length"))?;
         let result = match r.change {
             Change::LengthBy(cm) => lengthen(panel, along, cm).map(|_| format!("{cm:+.1} cm")),
             Change::LengthTo(landmark) => {
@@ -149,10 +150,17 @@ fn body_offset(predicted: &PredictedPattern) -> f64 {
     .map_or(0.0, |waist| waist - WAIST_TOP_Y)
 }
 
-/// How long (cm) `panel` of `part` is as a reshape of that part reads it: its extent from top
-/// to hem along [`length_direction`]; `None` for a panel that lies across its own length.
-pub fn panel_length(panel: &Panel, part: ReshapedPart) -> Option<f64> {
-    length_direction(panel, part).map(|along| Span::of(panel, along).length())
+/// How long (cm) panel `name` of `part` is as a reshape of that part reads it: its extent from
+/// top to hem along [`length_direction`]; `None` for a panel that lies across its own length.
+/// `panel_slots` gives each panel's class slot.
+pub fn panel_length(
+    pattern: &Pattern,
+    panel_slots: &[(String, usize)],
+    name: &str,
+    part: ReshapedPart,
+) -> Option<f64> {
+    let along = length_direction(pattern, panel_slots, name, part)?;
+    Some(Span::of(pattern.panels.get(name)?, along).length())
 }
 
 /// The part a slot belongs to for reshapes, if any.
@@ -167,11 +175,26 @@ pub fn reshaped_part_of(slot: usize) -> Option<ReshapedPart> {
     .find(|part| part_slots(*part).contains(&slot))
 }
 
-/// The direction in `panel`'s frame from its top to its hem: down for skirts, legs and bodices;
-/// for a sleeve its longest extent, pointing away from the body's middle.
-fn length_direction(panel: &Panel, part: ReshapedPart) -> Option<Vec2> {
+/// The direction in panel `name`'s frame from its top to its hem: down for skirts, legs and
+/// bodices; for a sleeve from its armhole (its edges sewn to the bodice) to its cuff, or, when no
+/// edge is sewn to the bodice, along its longest extent away from the body's middle.
+fn length_direction(
+    pattern: &Pattern,
+    panel_slots: &[(String, usize)],
+    name: &str,
+    part: ReshapedPart,
+) -> Option<Vec2> {
+    let panel = pattern.panels.get(name)?;
     if part != ReshapedPart::Sleeves {
         return panel_direction(panel, [0.0, -1.0, 0.0]);
+    }
+    let on_bodice = |other: &str| {
+        panel_slots
+            .iter()
+            .any(|(n, slot)| n == other && part_slots(ReshapedPart::Bodice).contains(slot))
+    };
+    if let Some(along) = away_from_sewn_edges(pattern, name, on_bodice) {
+        return Some(along);
     }
     let axis = longest_direction(panel);
     let centre = panel.point_3d(Point::ZERO);

@@ -312,22 +312,44 @@ fn vertical_span(panel: &pattern::Panel) -> (f64, f64) {
         })
 }
 
-/// A sleeve's length: its corners' extent along their longest direction (cm).
-fn sleeve_length(panel: &pattern::Panel) -> f64 {
-    pattern::reshape::Span::of(panel, pattern::reshape::longest_direction(panel)).length()
+/// Each sleeve panel's length, from its armhole to its cuff (cm).
+fn sleeve_lengths(predicted: &PredictedPattern) -> Vec<f64> {
+    predicted
+        .panel_slots
+        .iter()
+        .filter(|(_, slot)| (3..=6).contains(slot))
+        .map(|(name, _)| {
+            let sleeves = design::ReshapedPart::Sleeves;
+            predict::panel_length(&predicted.pattern, &predicted.panel_slots, name, sleeves)
+                .expect("a sleeve has a length")
+        })
+        .collect()
+}
+
+/// Each sleeve panel's extent along its longest direction (cm): round the arm for the tee's
+/// short, wide sleeves.
+fn sleeve_widths(predicted: &PredictedPattern) -> Vec<f64> {
+    panels_in(predicted, 3..=6)
+        .iter()
+        .map(|p| pattern::reshape::Span::of(p, pattern::reshape::longest_direction(p)).length())
+        .collect()
 }
 
 #[test]
 fn sleeves_10_cm_longer_are_10_cm_longer_and_a_skirt_15_cm_shorter_is_15_cm_shorter() {
     let predictor = predictor();
     let (tee, longer) = before_and_after(&predictor, "tee", "sleeves 10 cm longer");
-    let gained: Vec<f64> = panels_in(&tee, 3..=6)
-        .iter()
-        .zip(panels_in(&longer, 3..=6))
-        .map(|(a, b)| sleeve_length(b) - sleeve_length(a))
-        .collect();
+    let change = |measure: fn(&PredictedPattern) -> Vec<f64>| -> Vec<f64> {
+        let (a, b) = (measure(&tee), measure(&longer));
+        a.iter().zip(&b).map(|(a, b)| b - a).collect()
+    };
+    let (gained, widened) = (change(sleeve_lengths), change(sleeve_widths));
     assert_eq!(gained.len(), 4);
     assert!(gained.iter().all(|g| (g - 10.0).abs() <= 1.0), "{gained:?}");
+    // The tee's sleeves are wider round the arm than they are long: round the arm they keep
+    // their width, within the 1.4 cm the cuff slides as it moves square to the slanted armhole
+    // (taken along the longest side, as before stop 31, they widened by 9.6 cm).
+    assert!(widened.iter().all(|w| w.abs() <= 1.5), "{widened:?}");
     let (dress, shorter) = before_and_after(&predictor, "dress", "skirt 15 cm shorter");
     let lost: Vec<f64> = panels_in(&dress, 9..=16)
         .iter()
@@ -406,6 +428,10 @@ fn an_edit_back_to_a_decoded_prompt_recalls_the_decoder_output_and_gives_the_sam
     let fresh = block_on(predictor.predict_instruction(&scan, &longer, no_pause)).unwrap();
     assert_eq!(recalled.pattern, fresh.pattern);
     assert_eq!(recalled.reshaped, fresh.reshaped);
-    let sleeve = |p: &PredictedPattern| sleeve_length(&p.pattern.panels["sleeve_lf"]);
-    assert!((sleeve(&recalled) - sleeve(&decoded) - 10.0).abs() < 1.0);
+    let gained: Vec<f64> = sleeve_lengths(&recalled)
+        .iter()
+        .zip(sleeve_lengths(&decoded))
+        .map(|(after, before)| after - before)
+        .collect();
+    assert!(gained.iter().all(|g| (g - 10.0).abs() < 1.0), "{gained:?}");
 }

@@ -20,6 +20,8 @@ use serde_json::Value;
 /// One ground-truth panel of a test garment.
 #[derive(Clone, Debug)]
 pub struct TruthPanel {
+    /// Its name in the true pattern.
+    pub name: String,
     /// Its class slot.
     pub slot: usize,
     /// The panel, placed.
@@ -64,6 +66,7 @@ pub fn read_truth(dir: &Path) -> Result<GarmentTruth> {
             && !panels.iter().any(|t| t.slot == *slot)
         {
             panels.push(TruthPanel {
+                name: name.to_string(),
                 slot: *slot,
                 panel: panel.clone(),
             });
@@ -347,7 +350,11 @@ mod tests {
     }
 
     fn truth(slot: usize, panel: Panel) -> TruthPanel {
-        TruthPanel { slot, panel }
+        TruthPanel {
+            name: format!("panel_{slot}"),
+            slot,
+            panel,
+        }
     }
 
     fn close(a: f64, b: f64) -> bool {

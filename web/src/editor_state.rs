@@ -229,6 +229,26 @@ mod tests {
         Design::new("tee", Instruction::from_active(&active), pattern)
     }
 
+    /// The editor with the tee sample's scan opened and predicted as the shared tee, and that
+    /// first prediction.
+    fn opened_tee() -> (EditorState, SlottedPattern) {
+        let mut state = EditorState::default();
+        let design = shared_tee();
+        let scan = OpenedScan::new(
+            &ScanSource::Sample("tee"),
+            FrameChoice::default(),
+            vec![[0.0; 3]; 4],
+            Vec::new(),
+            String::new(),
+        );
+        let first = SlottedPattern {
+            panel_slots: slots_by_panel_name(&design.pattern),
+            pattern: design.pattern.clone(),
+        };
+        state.open(scan, first.clone());
+        (state, first)
+    }
+
     fn shown_names(state: &EditorState) -> Vec<String> {
         let shown = state.shown().expect("a design is open");
         shown.pattern.panels.keys().cloned().collect()
@@ -275,20 +295,8 @@ mod tests {
 
     #[wasm_bindgen_test]
     fn an_opened_scan_is_predicted_again_until_a_link_replaces_it() {
-        let mut state = EditorState::default();
+        let (mut state, _) = opened_tee();
         let design = shared_tee();
-        let scan = OpenedScan::new(
-            &ScanSource::Sample("tee"),
-            FrameChoice::default(),
-            vec![[0.0; 3]; 4],
-            Vec::new(),
-            String::new(),
-        );
-        let predicted = SlottedPattern {
-            panel_slots: slots_by_panel_name(&design.pattern),
-            pattern: design.pattern.clone(),
-        };
-        state.open(scan, predicted);
         assert_eq!(shown_names(&state).len(), 6);
         let instruction = state.instruction().unwrap();
         let run = state
@@ -302,20 +310,7 @@ mod tests {
 
     #[wasm_bindgen_test]
     fn undoing_back_to_the_first_instruction_shows_the_first_prediction_exactly() {
-        let mut state = EditorState::default();
-        let design = shared_tee();
-        let scan = OpenedScan::new(
-            &ScanSource::Sample("tee"),
-            FrameChoice::default(),
-            vec![[0.0; 3]; 4],
-            Vec::new(),
-            String::new(),
-        );
-        let first = SlottedPattern {
-            panel_slots: slots_by_panel_name(&design.pattern),
-            pattern: design.pattern.clone(),
-        };
-        state.open(scan, first.clone());
+        let (mut state, first) = opened_tee();
         state.edit(Edit::Toggle { slot: 0, on: false });
         let edited = state.instruction().unwrap();
         assert!(

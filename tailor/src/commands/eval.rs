@@ -26,6 +26,7 @@ use futures_executor::block_on;
 use indicatif::ProgressBar;
 use model::inference::{Prompt, SlotPrompt};
 use model::sketch_strokes::{jitter_polyline, outline_polyline, strokes_from_polyline};
+use pattern::Pattern;
 use pattern::templates::UNSEEN_TYPES;
 use predict::{
     OutlineSource, PatternPredictor, PredictedPattern, RecognizedScan, no_pause,
@@ -87,6 +88,8 @@ pub(crate) struct TestItem {
     pub(crate) garment_type: String,
     pub(crate) cloud: Vec<[f32; 3]>,
     pub(crate) truth: Vec<TruthPanel>,
+    /// The true pattern, stitches and all.
+    pub(crate) truth_pattern: Pattern,
     pub(crate) presence: Vec<bool>,
     pub(crate) stitches: Vec<(usize, usize)>,
     pub(crate) sketches: Vec<Option<Vec<[f32; 3]>>>,
@@ -380,7 +383,7 @@ pub(crate) fn read_item(
         garment_type,
         panels: truth,
         seed,
-        ..
+        pattern: truth_pattern,
     } = read_truth(dir)?;
     let outline = example.outline.as_ref();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -412,6 +415,7 @@ pub(crate) fn read_item(
         garment_type,
         cloud,
         truth,
+        truth_pattern,
         presence: example.presence.clone(),
         stitches: example.outline.map(|o| o.stitches).unwrap_or_default(),
         sketches,

@@ -30,11 +30,11 @@ use design::garment_types::GARMENT_NAMES;
 use design::{Instruction, ReshapedPart, Sketch, SketchFrame, SlotState, interpret};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
-use pattern::Panel;
 use pattern::geometry::points_bounds;
 use pattern::metrics::centred_shape_iou;
 use pattern::sketch_fit::{silhouette_iou, silhouette_of_steps};
 use pattern::templates::UNSEEN_TYPES;
+use pattern::{Panel, Pattern};
 use predict::{PatternPredictor, PredictedPattern, no_pause, panel_length, reshaped_part_of};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -147,27 +147,34 @@ fn everyday_name(garment_type: &str) -> String {
         )
 }
 
-/// The mean length (cm) of `part`'s panels among `panels` (slot, panel), if it has any.
-fn part_length<'a>(
-    panels: impl IntoIterator<Item = (usize, &'a Panel)>,
+/// The mean length (cm) of `part`'s panels in `pattern` (`panel_slots` giving each panel's
+/// slot), if it has any.
+fn part_length(
+    pattern: &Pattern,
+    panel_slots: &[(String, usize)],
     part: ReshapedPart,
 ) -> Option<f64> {
-    let lengths: Vec<f64> = panels
-        .into_iter()
-        .filter(|(slot, _)| reshaped_part_of(*slot) == Some(part))
-        .filter_map(|(_, panel)| panel_length(panel, part))
+    let lengths: Vec<f64> = panel_slots
+        .iter()
+        .filter(|(_, slot)| reshaped_part_of(*slot) == Some(part))
+        .filter_map(|(name, _)| panel_length(pattern, panel_slots, name, part))
         .collect();
     (!lengths.is_empty()).then(|| lengths.iter().sum::<f64>() / lengths.len() as f64)
 }
 
 /// The clauses that say how much longer or shorter than in `result` the target's sleeves, skirt
 /// and legs are, where both have them and they differ by [`SAID_LENGTH_CM`] or more.
-fn length_clauses(result: &PredictedPattern, target: &[TruthPanel]) -> Vec<String> {
+fn length_clauses(result: &PredictedPattern, target: &TestItem) -> Vec<String> {
+    let target_slots: Vec<(String, usize)> = target
+        .truth
+        .iter()
+        .map(|t| (t.name.clone(), t.slot))
+        .collect();
     SAID_PARTS
         .iter()
         .filter_map(|&part| {
-            let have = part_length(panels_by_slot(result), part)?;
-            let want = part_length(target.iter().map(|t| (t.slot, &t.panel)), part)?;
+            let have = part_length(&result.pattern, &result.panel_slots, part)?;
+            let want = part_length(&target.truth_pattern, &target_slots, part)?;
             let by = (want - have).round();
             (by.abs() >= SAID_LENGTH_CM).then(|| {
                 let way = if by > 0.0 { "longer" } else { "shorter" };
@@ -228,7 +235,7 @@ fn transfer(
     };
     let named = format!("make it a {}", everyday_name(&target.garment_type));
     let text = said(&named)?;
-    let clauses = length_clauses(&text, &target.truth);
+    let clauses = length_clauses(&text, target);
     let text_lengths = if clauses.is_empty() {
         text.clone()
     } else {
