@@ -1,6 +1,7 @@
 //! Sketch prompts as the sketch encoder reads them: a closed silhouette resampled by arc length
 //! into [`SKETCH_STEPS`] `(dx, dy, lifted)` steps in a centred unit box (y up). The same conversion
-//! serves a user's drawing in the page and the jittered outlines drawn for training.
+//! serves a user's drawing in the page (first closed: [`closed_drawing`]) and the jittered outlines
+//! drawn for training.
 
 use crate::sketch_encoder::STROKE_STEP;
 
@@ -109,6 +110,69 @@ pub fn drawing_box(points: &[[f32; 2]]) -> Option<([f32; 2], f32)> {
     Some(([(min[0] + max[0]) / 2.0, (min[1] + max[1]) / 2.0], extent))
 }
 
+/// A hand drawing's strokes joined into one path, in whatever order and direction they were
+/// drawn: from the first stroke's end, the next is the stroke with an end nearest, taken from that
+/// end. The gaps between them close with straight lines.
+pub fn joined_strokes(strokes: &[Vec<[f32; 2]>]) -> Vec<[f32; 2]> {
+    let mut left: Vec<&Vec<[f32; 2]>> = strokes.iter().filter(|s| !s.is_empty()).collect();
+    if left.is_empty() {
+        return Vec::new();
+    }
+    let mut path = left.remove(0).clone();
+    let gap = |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).hypot(a[1] - b[1]);
+    while !left.is_empty() {
+        let end = *path.last().expect("a stroke has points");
+        // The nearest end of any stroke left, and whether it is the stroke's last point.
+        let (index, reversed) = (0..left.len())
+            .flat_map(|i| [(i, false), (i, true)])
+            .min_by(|&(i, ri), &(j, rj)| {
+                let end_of = |k: usize, r: bool| {
+                    if r {
+                        left[k][left[k].len() - 1]
+                    } else {
+                        left[k][0]
+                    }
+                };
+                gap(end, end_of(i, ri)).total_cmp(&gap(end, end_of(j, rj)))
+            })
+            .expect("a stroke is left");
+        let next = left.remove(index);
+        if reversed {
+            path.extend(next.iter().rev());
+        } else {
+            path.extend(next.iter());
+        }
+    }
+    path
+}
+
+/// How near (a share of the drawing's larger side) the pen must come back to where it started for
+/// what it draws after to count as drawn over the start.
+const CLOSING_SHARE: f32 = 0.03;
+
+/// A hand drawing (finite points kept) as one closed outline: once the pen has left the start and
+/// comes back within [`CLOSING_SHARE`] of it, the rest (a close drawn past the start, or the
+/// outline gone round again) is dropped. A drawing that stops short is left as it is: the
+/// outline closes with the straight line back.
+pub fn closed_drawing(points: &[[f32; 2]]) -> Vec<[f32; 2]> {
+    let finite = finite_points(points);
+    let Some((_, extent)) = drawing_box(&finite) else {
+        return finite;
+    };
+    let (start, near) = (finite[0], CLOSING_SHARE * extent);
+    let from_start = |p: [f32; 2]| (p[0] - start[0]).hypot(p[1] - start[1]);
+    let mut left = false;
+    for (i, p) in finite.iter().enumerate() {
+        let d = from_start(*p);
+        if d > 3.0 * near {
+            left = true;
+        } else if left && d <= near {
+            return finite[..i].to_vec();
+        }
+    }
+    finite
+}
+
 /// The points of a drawing whose coordinates are both finite.
 fn finite_points(points: &[[f32; 2]]) -> Vec<[f32; 2]> {
     points
@@ -209,6 +273,48 @@ mod tests {
         let points = outline_polyline(&edges, &[true]);
         let apex = points[SAMPLES_PER_EDGE / 2];
         assert!((apex[1] - 0.5).abs() < 1e-5, "{apex:?}");
+    }
+
+    /// A 40 x 60 rectangle drawn from its bottom left corner, anticlockwise, `laps` times round
+    /// (a share past 1 draws on over the start), 10 points a side.
+    fn rectangle_drawn(laps: f32) -> Vec<[f32; 2]> {
+        let corners = [[0.0, 0.0], [40.0, 0.0], [40.0, 60.0], [0.0, 60.0]];
+        let count = (40.0 * laps) as usize;
+        (0..=count)
+            .map(|k| {
+                let (side, t) = ((k / 10) % 4, (k % 10) as f32 / 10.0);
+                let (a, b) = (corners[side], corners[(side + 1) % 4]);
+                [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn strokes_drawn_in_any_order_and_direction_join_into_one_loop() {
+        let (a, b, c, d) = ([0.0, 0.0], [40.0, 0.0], [40.0, 60.0], [0.0, 60.0]);
+        // The four sides: the bottom, then the top drawn backwards, the left, the right upwards.
+        let strokes = vec![vec![a, b], vec![c, d], vec![a, d], vec![b, c]];
+        assert_eq!(joined_strokes(&strokes), [a, b, b, c, c, d, d, a]);
+        assert!(joined_strokes(&[vec![], vec![]]).is_empty());
+    }
+
+    #[test]
+    fn a_drawing_past_its_start_is_cut_where_it_came_back_and_a_short_one_kept() {
+        let once: Vec<[f32; 2]> = rectangle_drawn(1.0);
+        let closed = closed_drawing(&rectangle_drawn(1.3));
+        assert_eq!(
+            closed,
+            once[..40],
+            "drawn on past the start: cut at the start"
+        );
+        let twice = closed_drawing(&rectangle_drawn(2.0));
+        assert_eq!(twice, once[..40], "gone round twice: once");
+        let short = rectangle_drawn(0.9);
+        assert_eq!(
+            closed_drawing(&short),
+            short,
+            "stopped short: kept, closed later"
+        );
     }
 
     #[test]

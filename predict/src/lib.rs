@@ -32,5 +32,6 @@ pub use model::Device;
 pub use model::compute;
 /// A scan after the network's encoders; every edit decodes it again.
 pub use model::inference::EncodedScan;
-/// A drawn silhouette as the network's stroke sequence.
-pub use model::sketch_strokes::strokes_from_polyline;
+/// A drawn silhouette as the network's stroke sequence, and a hand drawing's strokes joined and
+/// closed as one outline.
+pub use model::sketch_strokes::{closed_drawing, joined_strokes, strokes_from_polyline};

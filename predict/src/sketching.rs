@@ -5,7 +5,7 @@
 
 use design::{Instruction, Sketch, SketchFrame, SlotState};
 use kurbo::{Point, Vec2};
-use model::sketch_strokes::{SKETCH_STEPS, drawing_box, strokes_in_steps};
+use model::sketch_strokes::{SKETCH_STEPS, closed_drawing, drawing_box, strokes_in_steps};
 use pattern::classes::mirror_slot_pairs;
 use pattern::geometry::points_bounds;
 use pattern::sketch_fit::{fit_as_drawn, fit_to_silhouette, silhouette_iou, silhouette_of_steps};
@@ -17,12 +17,13 @@ use crate::pattern_predictor::PredictedPattern;
 /// so that a sharp corner is cut by a few millimetres rather than centimetres.
 const DRAWN_SKETCH_STEPS: usize = 4 * SKETCH_STEPS;
 
-/// A drawing (a closed silhouette, points `[x, y]` in cm in its panel's own frame, y up) as a
-/// sketch prompt: the network's stroke steps and the size and place it was drawn at. `None` when
-/// the drawing has no extent.
+/// A drawing (points `[x, y]` in cm in its panel's own frame, y up; closed as
+/// [`closed_drawing`] closes it) as a sketch prompt: the network's stroke steps and the size and
+/// place it was drawn at. `None` when the drawing has no extent.
 pub fn drawn_sketch(points_cm: &[[f32; 2]]) -> Option<Sketch> {
-    let steps = strokes_in_steps(points_cm, DRAWN_SKETCH_STEPS)?;
-    let (centre_cm, extent_cm) = drawing_box(points_cm)?;
+    let outline = closed_drawing(points_cm);
+    let steps = strokes_in_steps(&outline, DRAWN_SKETCH_STEPS)?;
+    let (centre_cm, extent_cm) = drawing_box(&outline)?;
     Some(Sketch {
         steps,
         frame: Some(SketchFrame {

@@ -8,7 +8,7 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 use pattern::classes::{PANEL_CLASS_COUNT, slot_display_name};
 use pattern::geometry::points_bounds;
-use predict::{drawn_sketch, strokes_from_polyline};
+use predict::{closed_drawing, drawn_sketch, joined_strokes, strokes_from_polyline};
 use wasm_bindgen::JsCast;
 
 /// The canvas's drawing size in pixels (it is square).
@@ -132,13 +132,13 @@ pub fn SketchPad(
     };
     // The sketch: in the guide's cm when there is a guide, else its shape only.
     let sketch = move || {
-        let points: Vec<[f32; 2]> = strokes.get().concat();
+        let points = joined_strokes(&strokes.get());
         match frame.get() {
             Some(frame) => {
                 let cm: Vec<[f32; 2]> = points.iter().map(|p| frame.to_cm(*p)).collect();
                 drawn_sketch(&cm).map(|s| (s.steps, s.frame))
             }
-            None => strokes_from_polyline(&points).map(|steps| (steps, None)),
+            None => strokes_from_polyline(&closed_drawing(&points)).map(|steps| (steps, None)),
         }
     };
     let use_sketch = move |_| {

@@ -2,7 +2,8 @@
 //!
 //! STROKES.json is a list of strokes, each a list of `[x, y]` points in cm in the panel's own
 //! frame (y up), as the page's pad shows the panel: `[[[0, 0], [40, 0], [35, 60]], [[5, 60], [0, 0]]]`.
-//! The strokes are joined in order into one closed silhouette, and the panel is drawn along it as
+//! The strokes are joined into one closed silhouette (each next stroke from its end nearest to
+//! where the last one stopped, in any order and direction; see `model::sketch_strokes`), and the panel is drawn along it as
 //! it lies: its size and place count (the panel predicted without the sketch is centred on its
 //! bounding box, so a drawing centred on the origin sits where that panel sat).
 
@@ -11,7 +12,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use design::Sketch;
 use pattern::classes::panel_classes;
-use predict::drawn_sketch;
+use predict::{drawn_sketch, joined_strokes};
 
 /// One `--sketch` argument: the slot drawn and the file of its strokes.
 #[derive(Clone, Debug)]
@@ -56,7 +57,7 @@ impl SketchArg {
                 self.path.display()
             )
         })?;
-        let points: Vec<[f32; 2]> = strokes.concat();
+        let points = joined_strokes(&strokes);
         if points.len() < 3 {
             bail!(
                 "{}: the sketch has {} points; draw the panel's outline",
