@@ -10,6 +10,7 @@ use kurbo::{Point, Vec2};
 
 use crate::panel::Panel;
 use crate::pattern::Pattern;
+use crate::stitch::StitchSide;
 
 /// The share of a panel's length, from its top, that an edit leaves as it is.
 pub const KEPT_TOP_SHARE: f64 = 1.0 / 3.0;
@@ -180,24 +181,17 @@ pub fn away_from_sewn_edges(
     sewn_to: impl Fn(&str) -> bool,
 ) -> Option<Vec2> {
     let panel = pattern.panels.get(name)?;
-    let sewn: Vec<(Point, Point)> = pattern
-        .stitches
-        .iter()
-        .filter_map(|s| {
-            let [a, b] = &s.sides;
-            let edge = if a.panel == name && sewn_to(&b.panel) {
-                a.edge
-            } else if b.panel == name && sewn_to(&a.panel) {
-                b.edge
-            } else {
-                return None;
-            };
-            let edge = panel.edges.get(edge)?;
-            Some((
-                *panel.vertices.get(edge.start())?,
-                *panel.vertices.get(edge.end())?,
-            ))
+    let sewn: Vec<(Point, Point)> = (0..panel.edges.len())
+        .filter(|&edge| {
+            let side = StitchSide::new(name, edge);
+            pattern.stitch_of(&side).is_some_and(|(_, stitch)| {
+                stitch
+                    .sides
+                    .iter()
+                    .any(|other| *other != side && sewn_to(&other.panel))
+            })
         })
+        .map(|edge| panel.edge_points(edge))
         .collect();
     // The edges run one way round the loop, so their chords add up to the whole seam's.
     let chord = sewn.iter().fold(Vec2::ZERO, |sum, (a, b)| sum + (*b - *a));
@@ -251,8 +245,8 @@ mod tests {
         pattern.panels.insert("back".into(), skirt_panel());
         for (edge, other, their) in [(1, "bodice", 0), (0, "back", 2), (2, "back", 0)] {
             pattern.stitches.push(crate::stitch::Stitch::new(
-                crate::stitch::StitchSide::new("sleeve", edge),
-                crate::stitch::StitchSide::new(other, their),
+                StitchSide::new("sleeve", edge),
+                StitchSide::new(other, their),
             ));
         }
         let along = away_from_sewn_edges(&pattern, "sleeve", |p| p == "bodice").unwrap();

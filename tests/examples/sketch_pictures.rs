@@ -126,13 +126,6 @@ fn beside(left: &RgbaImage, right: &RgbaImage) -> RgbaImage {
     out
 }
 
-/// The width and height (cm) of panel `name`'s sewing line on the sheet.
-async fn size(page: &EditorPage, name: &str) -> (f64, f64) {
-    let d = page.outline(name).await.expect("the panel is drawn");
-    let r = kurbo::Shape::bounding_box(&kurbo::BezPath::from_svg(&d).expect("an SVG path"));
-    (r.width(), r.height())
-}
-
 #[tokio::main]
 async fn main() {
     let dir = std::env::args()
@@ -160,7 +153,10 @@ async fn main() {
         let b = GuideBox::of(&guide);
         let mut drawn: Vec<[f64; 2]> = guide.iter().map(|p| (edit.redraw)(*p, b)).collect();
         drawn.push(drawn[0]);
-        let before = size(&page, edit.panel).await;
+        let before = page
+            .outline_size(edit.panel)
+            .await
+            .expect("the panel is drawn");
         page.draw_on_sketch_pad(&drawn).await;
         let pad = shot(&page, "#sketch-canvas").await;
         page.click_and_repredict("#sketch-apply").await;
@@ -170,7 +166,10 @@ async fn main() {
         beside(&pad, &pattern)
             .save(&out)
             .expect("the picture is written");
-        let after = size(&page, edit.panel).await;
+        let after = page
+            .outline_size(edit.panel)
+            .await
+            .expect("the panel is drawn");
         println!(
             "{}: {} {:.1} x {:.1} cm -> {:.1} x {:.1} cm ({})",
             edit.name,

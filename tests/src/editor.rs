@@ -231,6 +231,14 @@ impl EditorPage {
         value.as_str().map(str::to_string)
     }
 
+    /// The width and height (cm) of panel `name`'s sewing line on the sheet, if it is drawn.
+    pub async fn outline_size(&self, name: &str) -> Option<(f64, f64)> {
+        let d = self.outline(name).await?;
+        let path = kurbo::BezPath::from_svg(&d).expect("the sewing line is an SVG path");
+        let r = kurbo::Shape::bounding_box(&path);
+        Some((r.width(), r.height()))
+    }
+
     /// The sketch pad's guide (the chosen slot's panel as shown), as fractions of the pad, y
     /// down; empty when the slot has no panel.
     pub async fn sketch_guide(&self) -> Vec<[f64; 2]> {

@@ -409,12 +409,6 @@ e2e::in_both_modes!(
     cpu_each_broken_scan_gives_its_message
 );
 
-/// The extent (width, height) in cm of an outline on the sheet (SVG path data, cm).
-fn outline_size(d: &str) -> (f64, f64) {
-    let r = kurbo::Shape::bounding_box(&kurbo::BezPath::from_svg(d).expect("an SVG path"));
-    (r.width(), r.height())
-}
-
 /// The length in cm, on `panel`'s side, of its stitched edges sewn to `other`.
 async fn shared_seam_length(page: &EditorPage, panel: &str, other: &str) -> f64 {
     let value = page
@@ -507,7 +501,7 @@ async fn a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows(mode: Comp
     let page = EditorPage::open(mode).await;
     page.open_sample("tee", TEE_SLOTS.len()).await;
     let first = outlines(&page).await;
-    let size = async |name: &str| outline_size(&page.outline(name).await.unwrap());
+    let size = async |name: &str| page.outline_size(name).await.unwrap();
     let (sleeve, mirror) = (size("sleeve_lf").await, size("sleeve_rf").await);
     let sewn_along = shared_seam_length(&page, "sleeve_lb", "sleeve_lf").await;
     page.click("#pattern-svg g[data-panel='sleeve_lf'] .sewing-line")
