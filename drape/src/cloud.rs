@@ -2,6 +2,7 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rstar::RTree;
 
 use crate::cloth::Cloth;
 use crate::vec3::Vec3;
@@ -57,15 +58,16 @@ pub fn symmetric_chamfer(a: &[Vec3], b: &[Vec3]) -> Option<f64> {
     if a.is_empty() || b.is_empty() {
         return None;
     }
-    // Brute force: the clouds compared here have a few thousand points.
+    // An R-tree over each cloud: the clouds compared have thousands of points each.
     let mean_nearest = |from: &[Vec3], to: &[Vec3]| {
+        let tree = RTree::bulk_load(to.iter().map(|q| [q.x, q.y, q.z]).collect());
         let sum: f64 = from
             .iter()
             .map(|p| {
-                to.iter()
-                    .map(|q| (*p - *q).length_squared())
-                    .fold(f32::INFINITY, f32::min)
-                    .sqrt() as f64
+                tree.nearest_neighbor(&[p.x, p.y, p.z])
+                    .map_or(f64::INFINITY, |q| {
+                        f64::from((*p - Vec3::new(q[0], q[1], q[2])).length())
+                    })
             })
             .sum();
         sum / from.len() as f64
