@@ -1,5 +1,6 @@
 //! `tailor`: the native command-line tool for batch and data work on sewing patterns.
 
+mod body_fit;
 mod commands;
 mod drape_back;
 mod evaluation;

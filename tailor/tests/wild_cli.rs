@@ -39,21 +39,41 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
     let chamfer = |row: &[String]| row[3].parse::<f64>().unwrap();
 
     let broken = &rows[0];
-    assert!(broken[3].is_empty() && !broken[5].is_empty(), "{broken:?}");
+    assert!(broken[3].is_empty() && !broken[9].is_empty(), "{broken:?}");
 
     let (wild, own) = (&rows[1], &rows[2]);
     assert!(wild[1].starts_with("read as centimetres, Y up"), "{wild:?}");
     for row in [wild, own] {
         assert_eq!(row[2], "top sleeve", "{row:?}");
-        assert!(row[5].is_empty(), "{row:?}");
+        assert!(row[9].is_empty(), "{row:?}");
+        // The arm angles fitted are among those tried, and the distance at them is no more
+        // than with the arms in the T-pose.
+        let angles: Vec<f64> = row[4].split(' ').map(|a| a.parse().unwrap()).collect();
+        assert!(
+            angles.len() == 2 && angles.iter().all(|a| (20.0..=90.0).contains(a)),
+            "{row:?}"
+        );
+        assert!(chamfer(row) <= row[5].parse::<f64>().unwrap(), "{row:?}");
         let stem = row[0].trim_end_matches(".glb");
         let picture = image::open(out.join(format!("{stem}.png"))).unwrap();
         assert_eq!((picture.width(), picture.height()), (4 * 300, 300));
     }
     // Our own tee drapes back onto its scan within a few centimetres, and its drape passes its
-    // checks; the tee made elsewhere gets a distance too (how far is the figure it reports).
+    // checks; made on our body, it needs almost no shift onto it. The tee made elsewhere gets a
+    // distance too (how far is the figure it reports).
     assert!(chamfer(own) > 0.0 && chamfer(own) < 3.0, "{own:?}");
-    assert_eq!(own[4], "true", "{own:?}");
+    assert_eq!(own[7], "true", "{own:?}");
+    assert!(own[8].is_empty(), "{own:?}");
+    let shift: Vec<f64> = own[6].split(' ').map(|v| v.parse().unwrap()).collect();
+    assert!(
+        shift.len() == 3 && shift.iter().all(|d| d.abs() < 3.0),
+        "{own:?}"
+    );
     assert!(chamfer(wild).is_finite() && chamfer(wild) > 0.0, "{wild:?}");
-    assert!(["true", "false"].contains(&wild[4].as_str()), "{wild:?}");
+    assert!(["true", "false"].contains(&wild[7].as_str()), "{wild:?}");
+    assert_eq!(
+        wild[7] == "true",
+        wild[8].is_empty(),
+        "a failed drape says why: {wild:?}"
+    );
 }

@@ -39,6 +39,7 @@ use training::example_loader::{load_example, read_points, split_items};
 use training::scan_like::ScanLikeParams;
 use training::transplant::built_by_training;
 
+use crate::body_fit::template_slots;
 use crate::drape_back::{DrapeBack, drape_back, median};
 use crate::evaluation::{GarmentTruth, Tally, TruthPanel, panel_iou, read_truth};
 use crate::predictor_weights::load_predictor;
@@ -76,9 +77,12 @@ pub struct Args {
     /// that the true placements hold), drawn from each garment's seed.
     #[arg(long)]
     scan_like: bool,
-    /// Drape back each garment's no-instruction prediction (learned outlines) on its T-pose
-    /// body and give the symmetric Chamfer distance (cm) to the cloud the network was given:
-    /// per split, `drape_back` in the JSON (median, mean, how many draped and passed).
+    /// Drape back each garment's no-instruction prediction (learned outlines), moved onto its
+    /// T-pose body, and give the symmetric Chamfer distance (cm) to the cloud the network was
+    /// given, the sleeves turned down to the arm angle that fits it: per split, `drape_back` in
+    /// the JSON (median, mean, the medians with the arms in the T-pose and of the angles found,
+    /// how many draped and passed); `drape_back_truth` beside it, the same for the garments'
+    /// true patterns, the floor that scan-like input leaves the check.
     #[arg(long)]
     drape_back: bool,
 }
@@ -143,8 +147,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let bar = ProgressBar::new(dirs.len() as u64);
         let mut tallies: BTreeMap<String, Tally> = BTreeMap::new();
         let mut drapes = DrapeBackTally::default();
+        let mut truth_drapes = DrapeBackTally::default();
         for dir in &dirs {
             let item = read_item(dir, &config, args.scan_like)?;
+            if args.drape_back {
+                truth_drapes.add(drape_back(
+                    &item.truth_pattern,
+                    &template_slots(&item.truth_pattern, &item.garment_type),
+                    &item.cloud,
+                ));
+            }
             let recognized = block_on(predictor.recognize(&item.cloud, no_pause))?;
             let prompts = [
                 ("text", Prompt::text(&to_array(&item.presence))),
@@ -184,7 +196,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
                         );
                     }
                     if key == NO_INSTRUCTION_KEY && args.drape_back {
-                        drapes.add(drape_back(&pattern.pattern, &item.cloud));
+                        drapes.add(drape_back(
+                            &pattern.pattern,
+                            &pattern.panel_slots,
+                            &item.cloud,
+                        ));
                     }
                     if key == NO_INSTRUCTION_KEY
                         && let Some(row) = training_reach_row(&item.garment_type)
@@ -245,6 +261,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
             let figures = drapes.summary();
             println!("drape-back of {NO_INSTRUCTION_KEY}: {}", drapes.describe());
             summaries.insert("drape_back".into(), figures);
+            println!(
+                "drape-back of the true patterns (the check's floor on this input): {}",
+                truth_drapes.describe()
+            );
+            summaries.insert("drape_back_truth".into(), truth_drapes.summary());
         }
         table.insert(split.clone(), Value::Object(summaries));
     }
@@ -264,6 +285,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
 #[derive(Default)]
 struct DrapeBackTally {
     chamfers_cm: Vec<f64>,
+    t_pose_chamfers_cm: Vec<f64>,
+    arm_angles_deg: Vec<f64>,
     failed_checks: usize,
     not_sewn: usize,
 }
@@ -274,6 +297,9 @@ impl DrapeBackTally {
         match back {
             Ok(back) => {
                 self.chamfers_cm.extend(back.chamfer_cm);
+                self.t_pose_chamfers_cm.extend(back.t_pose_chamfer_cm);
+                self.arm_angles_deg
+                    .extend(back.arm_angles_deg.map(|[l, r]| f64::from(l + r) / 2.0));
                 self.failed_checks += usize::from(!back.passed);
             }
             Err(_) => self.not_sewn += 1,
@@ -287,6 +313,8 @@ impl DrapeBackTally {
         json!({
             "median_chamfer_cm": median(&self.chamfers_cm),
             "mean_chamfer_cm": (n > 0).then(|| self.chamfers_cm.iter().sum::<f64>() / n as f64),
+            "median_t_pose_chamfer_cm": median(&self.t_pose_chamfers_cm),
+            "median_arm_angle_deg": median(&self.arm_angles_deg),
             "draped": n,
             "failed_checks": self.failed_checks,
             "not_sewn": self.not_sewn,
@@ -295,9 +323,13 @@ impl DrapeBackTally {
 
     /// One line for the terminal.
     fn describe(&self) -> String {
-        let median = median(&self.chamfers_cm).map_or("none".into(), |m| format!("{m:.2} cm"));
+        let median_cm = |v: &[f64]| median(v).map_or("none".into(), |m| format!("{m:.2} cm"));
+        let (median, t_pose) = (
+            median_cm(&self.chamfers_cm),
+            median_cm(&self.t_pose_chamfers_cm),
+        );
         format!(
-            "median Chamfer distance {median} over {} garments ({} failed the drape checks, {} could not be sewn)",
+            "median Chamfer distance {median} ({t_pose} with the arms in the T-pose) over {} garments ({} failed the drape checks, {} could not be sewn)",
             self.chamfers_cm.len(),
             self.failed_checks,
             self.not_sewn

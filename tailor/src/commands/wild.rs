@@ -3,13 +3,17 @@
 //!
 //! The meshes are found as a batch `tailor predict` finds its scans (every .glb/.gltf under DIR,
 //! or the paths a manifest lists, in path order). Each is read in the frame the reader assumes, its pattern
-//! predicted as the page predicts it (no instruction, the views' vote), and that pattern sewn
-//! and draped on the T-pose body that fits it. Its figure is the symmetric Chamfer distance (cm)
-//! between the scan's cloud and the draped prediction's, the two clouds' centroids put together
-//! (the draped garment sits on our body, the scan wherever its file put it). Written to OUTDIR:
-//! `wild.csv` (file, frame, panel kinds, Chamfer distance, whether the drape passed its checks,
-//! error) and, per file, `NAME.png` (named as the batch names its patterns): the scan (grey, front and side) beside the draped
-//! prediction on the body (front and side). A file that cannot be read, predicted or draped gets
+//! predicted as the page predicts it (no instruction, the views' vote), and that pattern moved
+//! onto our body, sewn and draped on the T-pose body that fits it (see [`crate::drape_back`]).
+//! Its figure is the symmetric Chamfer distance (cm) between the scan's cloud and the draped
+//! prediction's, the sleeves turned down to the arm angle that fits the scan and the two
+//! clouds' centroids put together (the draped garment sits on our body, the scan wherever its
+//! file put it). Written to OUTDIR: `wild.csv` (file, frame, panel kinds, Chamfer distance,
+//! the arm angles it was measured at (left and right), the Chamfer distance with the arms in the T-pose, the shift
+//! onto the body in cm as `x y z`, whether the drape passed its checks, the checks it failed,
+//! error) and, per file,
+//! `NAME.png` (named as the batch names its patterns): the scan (grey, front and side) beside
+//! the draped prediction on the body (front and side, as simulated: arms in the T-pose). A file that cannot be read, predicted or draped gets
 //! its row with the reason, and the others go on.
 
 use std::fmt::Write as _;
@@ -54,7 +58,11 @@ struct WildRow {
     frame: String,
     kinds: String,
     chamfer_cm: Option<f64>,
+    arm_angles_deg: Option<[f32; 2]>,
+    t_pose_chamfer_cm: Option<f64>,
+    shift_cm: Option<[f64; 3]>,
     drape_passed: Option<bool>,
+    failed_checks: String,
     error: String,
 }
 
@@ -64,7 +72,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let predictor = load_predictor(args.weights.as_deref())?;
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
-    let mut csv = String::from("file,frame,panel_kinds,chamfer_cm,drape_passed,error\n");
+    let mut csv = String::from(
+        "file,frame,panel_kinds,chamfer_cm,arm_angles_deg,t_pose_chamfer_cm,shift_cm,drape_passed,failed_checks,error\n",
+    );
     let mut chamfers = Vec::new();
     for (file, name) in &files {
         let row = check_file(&predictor, file, &args.out.join(format!("{name}.png")));
@@ -75,7 +85,10 @@ pub fn run(args: Args) -> Result<ExitCode> {
             row.kinds,
             row.chamfer_cm
                 .map_or("no Chamfer distance".into(), |c| format!(
-                    "Chamfer {c:.2} cm"
+                    "Chamfer {c:.2} cm (arms at {} degrees from the body; {:.2} cm in the T-pose)",
+                    row.arm_angles_deg
+                        .map_or("90 and 90".into(), |[l, r]| format!("{l:.0} and {r:.0}")),
+                    row.t_pose_chamfer_cm.unwrap_or(f64::NAN)
                 )),
             if row.error.is_empty() {
                 String::new()
@@ -86,12 +99,19 @@ pub fn run(args: Args) -> Result<ExitCode> {
         chamfers.extend(row.chamfer_cm);
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{}",
             csv_field(&row.file),
             csv_field(&row.frame),
             csv_field(&row.kinds),
             row.chamfer_cm.map_or(String::new(), |c| format!("{c:.3}")),
+            row.arm_angles_deg
+                .map_or(String::new(), |[l, r]| format!("{l:.0} {r:.0}")),
+            row.t_pose_chamfer_cm
+                .map_or(String::new(), |c| format!("{c:.3}")),
+            row.shift_cm
+                .map_or(String::new(), |[x, y, z]| format!("{x:.1} {y:.1} {z:.1}")),
             row.drape_passed.map_or(String::new(), |p| p.to_string()),
+            csv_field(&row.failed_checks),
             csv_field(&row.error)
         );
     }
@@ -123,7 +143,11 @@ fn check_file(predictor: &predict::PatternPredictor, file: &Path, png: &Path) ->
         frame: String::new(),
         kinds: String::new(),
         chamfer_cm: None,
+        arm_angles_deg: None,
+        t_pose_chamfer_cm: None,
+        shift_cm: None,
         drape_passed: None,
+        failed_checks: String::new(),
         error: String::new(),
     };
     if let Err(error) = read_predict_drape(predictor, file, png, &mut row) {
@@ -145,9 +169,13 @@ fn read_predict_drape(
     let predicted = predict_mesh(predictor, &mesh, SAMPLING_SEED, None, &[])?.predicted;
     row.kinds = panel_kinds(predicted.panel_slots.iter().map(|(name, _)| name.as_str()));
     let cloud = scan_cloud(&mesh, SAMPLING_SEED);
-    let back = drape_back(&predicted.pattern, &cloud)?;
+    let back = drape_back(&predicted.pattern, &predicted.panel_slots, &cloud)?;
     row.drape_passed = Some(back.passed);
+    row.failed_checks = back.failed_checks.join("; ");
     row.chamfer_cm = back.chamfer_cm;
+    row.arm_angles_deg = back.arm_angles_deg;
+    row.t_pose_chamfer_cm = back.t_pose_chamfer_cm;
+    row.shift_cm = Some(back.shift_cm);
     side_by_side(&mesh, &back.body.mesh, &back.cloth)
         .save(png)
         .with_context(|| format!("writing {}", png.display()))?;
