@@ -1,20 +1,24 @@
 //! `tailor predict` with the committed weights on a committed sample scan.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
+use std::sync::LazyLock;
 
-fn tailor(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tailor"))
-        .current_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(".."))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::tailor;
 
+/// The bundled tee sample, by its full path (the tests run in the crate's folder).
+static TEE: LazyLock<String> = LazyLock::new(|| {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../public/samples/tee.glb")
+        .to_string_lossy()
+        .into_owned()
+});
+
+/// A path for file `name` in a new folder of its own.
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tailor-predict-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch("predict", name).join(name)
 }
 
 #[test]
@@ -22,7 +26,7 @@ fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
     let (json, svg) = (scratch("tee.json"), scratch("tee.svg"));
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "-o",
         json.to_str().unwrap(),
         "--svg",
@@ -50,7 +54,7 @@ fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
     let edited = scratch("tee-sleeveless.json");
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--prompt",
         "No sleeves, please!",
         "-o",
@@ -65,7 +69,7 @@ fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
 
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--prompt",
         "blorp zint",
         "-o",
@@ -79,13 +83,11 @@ fn a_sample_scan_gives_a_pattern_and_a_prompt_edits_it() {
 
 #[test]
 fn predict_works_from_any_directory_with_its_built_in_weights() {
-    let elsewhere = std::env::temp_dir().join(format!("tailor-elsewhere-{}", std::process::id()));
-    std::fs::create_dir_all(&elsewhere).unwrap();
-    let sample = Path::new(env!("CARGO_MANIFEST_DIR")).join("../public/samples/tee.glb");
+    let elsewhere = common::scratch("predict", "elsewhere");
     let json = elsewhere.join("tee.json");
     let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
         .current_dir(&elsewhere)
-        .args(["predict", sample.to_str().unwrap(), "-o", "tee.json"])
+        .args(["predict", TEE.as_str(), "-o", "tee.json"])
         .output()
         .expect("the binary runs");
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -96,7 +98,7 @@ fn predict_works_from_any_directory_with_its_built_in_weights() {
     // Weights named on the command line are read from there, and a wrong path says so.
     let out = Command::new(env!("CARGO_BIN_EXE_tailor"))
         .current_dir(&elsewhere)
-        .args(["predict", sample.to_str().unwrap(), "-o", "x.json"])
+        .args(["predict", TEE.as_str(), "-o", "x.json"])
         .args(["--weights", "missing.bpk"])
         .output()
         .expect("the binary runs");
@@ -107,7 +109,7 @@ fn predict_works_from_any_directory_with_its_built_in_weights() {
 
 #[test]
 fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
-    let out = tailor(&["predict", "public/samples/tee.glb", "-o", "/dev/null"]);
+    let out = tailor(&["predict", TEE.as_str(), "-o", "/dev/null"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     assert!(
@@ -115,14 +117,7 @@ fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
         "{stderr}"
     );
     // The tee read as decimetres is 7 cm across: no garment the network knows, and it says so.
-    let out = tailor(&[
-        "predict",
-        "public/samples/tee.glb",
-        "--unit",
-        "dm",
-        "-o",
-        "/dev/null",
-    ]);
+    let out = tailor(&["predict", TEE.as_str(), "--unit", "dm", "-o", "/dev/null"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(
@@ -134,7 +129,7 @@ fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
     // Up given, front and back swapped, then a quarter turn about the vertical.
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--up",
         "-y",
         "--flip",
@@ -150,7 +145,7 @@ fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
     );
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--unit",
         "furlongs",
         "-o",
@@ -197,7 +192,7 @@ fn quantized_weights_are_about_half_the_file_and_still_predict_the_tee() {
     let json = scratch("tee-int8.json");
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--weights",
         quantized.to_str().unwrap(),
         "-o",
@@ -265,17 +260,12 @@ fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
         (iou, [r.width(), r.height()])
     };
     let (plain, sketched) = (scratch("plain.json"), scratch("sketched.json"));
-    let out = tailor(&[
-        "predict",
-        "public/samples/tee.glb",
-        "-o",
-        plain.to_str().unwrap(),
-    ]);
+    let out = tailor(&["predict", TEE.as_str(), "-o", plain.to_str().unwrap()]);
     assert!(out.status.success());
     let sketch_arg = format!("top_front={}", strokes.display());
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--sketch",
         &sketch_arg,
         "-o",
@@ -307,7 +297,7 @@ fn a_sketched_panel_follows_its_sketch_and_its_seams_stay_trued() {
     // A slot that does not exist is refused with the list of those that do.
     let out = tailor(&[
         "predict",
-        "public/samples/tee.glb",
+        TEE.as_str(),
         "--sketch",
         "front=x.json",
         "-o",
