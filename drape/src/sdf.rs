@@ -243,6 +243,34 @@ fn column_hit(a: Vec3, b: Vec3, c: Vec3, x: f64, y: f64) -> Option<f32> {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::body::{Body, BodyPose};
+
+    #[test]
+    fn the_bodys_distances_change_by_at_most_a_cell_from_node_to_node() {
+        // The solver skips lookups for cloth that cannot have come near the body since the
+        // last one, on this bound (`solver::SDF_SLOPE`).
+        for pose in [BodyPose::TPose, BodyPose::APose] {
+            let g = &Body::shared(pose).sdf;
+            let [nx, ny, nz] = g.dims;
+            let mut steepest = 0.0f32;
+            for k in 0..nz {
+                for j in 0..ny {
+                    for i in 0..nx {
+                        let v = g.values[g.index(i, j, k)];
+                        for (a, b, c) in [(i + 1, j, k), (i, j + 1, k), (i, j, k + 1)] {
+                            if a < nx && b < ny && c < nz {
+                                let step = (g.values[g.index(a, b, c)] - v).abs() / g.cell;
+                                steepest = steepest.max(step);
+                            }
+                        }
+                    }
+                }
+            }
+            // Fast sweeping keeps a node's distance to the nearest triangle it has seen, a
+            // little over the true one at places (1.05 on the T-pose body).
+            assert!(steepest <= 1.1, "{pose:?}: {steepest}");
+        }
+    }
 
     /// A closed UV sphere of radius `r` around the origin.
     pub(crate) fn sphere(r: f32, rings: usize, segments: usize) -> TriMesh {

@@ -160,7 +160,21 @@ pub struct Simulation {
     /// Whether each particle was within [`CONTACT_MARGIN`] of the collision offset when the body
     /// was last checked.
     near: Vec<bool>,
+    /// Where each particle was when the body's distance was last looked up, and that distance
+    /// (cm): until it has moved far enough to come within the contact margin (see
+    /// [`SDF_SLOPE`]), it needs no new lookup.
+    looked_up_at: Vec<Vec3>,
+    looked_up_distance: Vec<f32>,
+    /// The grid those distances were looked up in (its address), so that another body's
+    /// grid starts afresh.
+    looked_up_in: usize,
 }
+
+/// A bound on how fast the body's distance grid can change along any direction (cm per cm): the
+/// nodes hold distances (slope at most 1.1 between neighbours, checked in `sdf.rs`), trilinear
+/// interpolation makes that at most √3 times as much, and outside the grid the distance to its
+/// box adds 1.
+const SDF_SLOPE: f32 = 3.0;
 
 /// How far (cm) beyond the collision offset a particle still counts as touching the body.
 const CONTACT_MARGIN: f32 = 0.3;
@@ -191,6 +205,9 @@ impl Simulation {
             w: vec![1.0; x.len()],
             wc: vec![1.0; x.len()],
             near: vec![false; x.len()],
+            looked_up_at: x.clone(),
+            looked_up_distance: vec![f32::NEG_INFINITY; x.len()],
+            looked_up_in: 0,
             prev: x.clone(),
             x,
             stretch,
@@ -413,11 +430,26 @@ impl Simulation {
     /// the substep's tangential motion when it is under `friction` times the push (static), and
     /// shortens it by that much otherwise (kinetic).
     fn collide(&mut self, sdf: &SdfGrid, offset: f32, friction: f32, margin: f32) {
+        let grid = std::ptr::from_ref(sdf) as usize;
+        if self.looked_up_in != grid {
+            self.looked_up_in = grid;
+            self.looked_up_distance.fill(f32::NEG_INFINITY);
+        }
         for i in 0..self.x.len() {
             if self.w[i] == 0.0 {
                 continue;
             }
+            // Far enough from the body when last looked up, and not moved enough since to
+            // come within the margin: no push, not near, as a lookup would find.
+            let clearance = self.looked_up_distance[i] - margin.max(offset);
+            let moved = (self.x[i] - self.looked_up_at[i]).length_squared();
+            if clearance > 0.0 && moved * SDF_SLOPE * SDF_SLOPE < clearance * clearance {
+                self.near[i] = false;
+                continue;
+            }
             let (d, n) = sdf.distance_and_gradient(self.x[i]);
+            self.looked_up_at[i] = self.x[i];
+            self.looked_up_distance[i] = d;
             self.near[i] = d < margin;
             if d >= offset {
                 continue;
