@@ -21,6 +21,7 @@ impl DistanceConstraint {
     }
 
     /// One XPBD projection with time-scaled compliance `alpha_tilde` (compliance / dt²).
+    #[inline]
     pub fn project(&self, x: &mut [Vec3], w: &[f32], alpha_tilde: f32) {
         self.project_asymmetric(x, w, alpha_tilde, alpha_tilde);
     }
@@ -28,6 +29,7 @@ impl DistanceConstraint {
     /// One XPBD projection with one compliance when stretched (`stretch_alpha`) and another when
     /// compressed (`compress_alpha`): cloth resists stretch far more than compression, which it
     /// relieves by buckling.
+    #[inline]
     pub fn project_asymmetric(
         &self,
         x: &mut [Vec3],
@@ -40,6 +42,7 @@ impl DistanceConstraint {
 
     /// [`DistanceConstraint::project_asymmetric`] with the stretch correction scaled by
     /// `relaxation` (successive over-relaxation).
+    #[inline]
     pub fn project_relaxed(
         &self,
         x: &mut [Vec3],
@@ -97,6 +100,7 @@ impl StitchConstraint {
 
     /// One XPBD projection pulling the pair to at most `share` of its initial distance, with
     /// time-scaled compliance `alpha_tilde`; a pair already closer is left alone.
+    #[inline]
     pub fn project(&self, x: &mut [Vec3], w: &[f32], share: f32, alpha_tilde: f32) {
         let (a, b) = (self.a as usize, self.b as usize);
         let wsum = w[a] + w[b];
