@@ -277,8 +277,10 @@ fn broken_scans(dir: &std::path::Path) -> Vec<(PathBuf, &'static str)> {
 async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: ComputeMode) {
     let page = EditorPage::open(mode).await;
     let dir = tempfile::tempdir().unwrap();
-    for (path, phrase) in broken_scans(dir.path()) {
-        page.upload(&path).await;
+    let scans = broken_scans(dir.path());
+    let mut previous: Option<String> = None;
+    for (i, (path, phrase)) in scans.iter().enumerate() {
+        page.upload(path).await;
         page.wait_for_scan_state("failed").await;
         let (kind, text) = page.wait_for_message().await;
         println!("{}: {text}", path.display());
@@ -286,11 +288,21 @@ async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: Comp
         assert!(text.contains(phrase), "{}: {text}", path.display());
         let name = path.file_name().unwrap().to_str().unwrap();
         assert!(text.contains(name), "{text}");
-        page.open_sample("tee", TEE_SLOTS.len()).await;
-        let gone = page
-            .script(r##"return document.getElementById("message") === null;"##)
-            .await;
-        assert_eq!(gone.as_bool(), Some(true), "a new scan clears the message");
+        // A broken file after a broken file replaces its message.
+        if let Some(previous) = &previous {
+            assert!(!text.contains(previous.as_str()), "{text}");
+        }
+        previous = Some(name.to_string());
+        // After the first and the last, a sample still predicts and clears the message (a
+        // sample after each one cost a prediction each, 12 s on SwiftShader).
+        if i == 0 || i + 1 == scans.len() {
+            page.open_sample("tee", TEE_SLOTS.len()).await;
+            let gone = page
+                .script(r##"return document.getElementById("message") === null;"##)
+                .await;
+            assert_eq!(gone.as_bool(), Some(true), "a new scan clears the message");
+            previous = None;
+        }
     }
     page.close().await;
 }
