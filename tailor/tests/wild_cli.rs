@@ -1,5 +1,6 @@
 //! `tailor wild DIR --out OUTDIR`: the drape-back check on a folder holding the tee sample (made
-//! by our simulator), a tee made elsewhere (tests/fixtures/wild) and a broken file.
+//! by our simulator), the same tee raised 1.12 m, a tee made elsewhere (tests/fixtures/wild) and a
+//! broken file.
 
 mod common;
 
@@ -20,6 +21,12 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
     )
     .unwrap();
     fs::write(input.join("broken.glb"), b"not a glTF file at all").unwrap();
+    // The tee sample 1.12 m higher, as a file that puts the feet at the origin gives it.
+    let raised = raised_glb(
+        &fs::read(root.join("public/samples/tee.glb")).unwrap(),
+        1.12,
+    );
+    fs::write(input.join("tee_raised.glb"), raised).unwrap();
     let out = scratch("wild", "out");
 
     let run = tailor(&[
@@ -30,20 +37,23 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
     ]);
     let stdout = String::from_utf8_lossy(&run.stdout);
     assert_eq!(run.status.code(), Some(1), "one file failed: {stdout}");
-    assert!(stdout.contains("2 of 3 files draped back"), "{stdout}");
+    assert!(stdout.contains("3 of 4 files draped back"), "{stdout}");
 
     let csv = fs::read_to_string(out.join("wild.csv")).unwrap();
     let rows: Vec<Vec<String>> = csv.lines().skip(1).map(csv_fields).collect();
     let files: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
-    assert_eq!(files, ["broken.glb", elsewhere, "tee.glb"]);
+    assert_eq!(
+        files,
+        ["broken.glb", elsewhere, "tee.glb", "tee_raised.glb"]
+    );
     let chamfer = |row: &[String]| row[3].parse::<f64>().unwrap();
 
     let broken = &rows[0];
     assert!(broken[3].is_empty() && !broken[9].is_empty(), "{broken:?}");
 
-    let (wild, own) = (&rows[1], &rows[2]);
+    let (wild, own, raised) = (&rows[1], &rows[2], &rows[3]);
     assert!(wild[1].starts_with("read as centimetres, Y up"), "{wild:?}");
-    for row in [wild, own] {
+    for row in [wild, own, raised] {
         assert_eq!(row[2], "top sleeve", "{row:?}");
         assert!(row[9].is_empty(), "{row:?}");
         // The arm angles fitted are among those tried, and the distance at them is no more
@@ -76,4 +86,27 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
         wild[8].is_empty(),
         "a failed drape says why: {wild:?}"
     );
+}
+
+/// `glb` with its scene put under a node raised by `metres` along +Y.
+fn raised_glb(glb: &[u8], metres: f64) -> Vec<u8> {
+    let word = |at: usize| u32::from_le_bytes(glb[at..at + 4].try_into().unwrap()) as usize;
+    let json_length = word(12);
+    let mut json: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_length]).unwrap();
+    let roots = json["scenes"][0]["nodes"].clone();
+    let nodes = json["nodes"].as_array_mut().unwrap();
+    nodes.push(serde_json::json!({ "children": roots, "translation": [0.0, metres, 0.0] }));
+    let raised = nodes.len() - 1;
+    json["scenes"][0]["nodes"] = serde_json::json!([raised]);
+    let mut text = serde_json::to_vec(&json).unwrap();
+    text.resize(text.len().div_ceil(4) * 4, b' ');
+    let rest = &glb[20 + json_length..];
+    let mut out = Vec::new();
+    out.extend_from_slice(&glb[..8]);
+    out.extend_from_slice(&((20 + text.len() + rest.len()) as u32).to_le_bytes());
+    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+    out.extend_from_slice(&glb[16..20]);
+    out.extend_from_slice(&text);
+    out.extend_from_slice(rest);
+    out
 }
