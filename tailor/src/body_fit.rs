@@ -128,7 +128,7 @@ fn centred_on(points: &[Vec3], onto: &[Vec3]) -> Vec<Vec3> {
 }
 
 /// The mean of `points` (the origin for none).
-pub fn centroid(points: &[Vec3]) -> Vec3 {
+fn centroid(points: &[Vec3]) -> Vec3 {
     let sum = points.iter().fold(Vec3::new(0.0, 0.0, 0.0), |s, p| s + *p);
     sum * (1.0 / points.len().max(1) as f32)
 }
@@ -143,23 +143,47 @@ fn posed_chamfer(surface: &[Vec3], slots: &[u8], input: &[Vec3], angles: [f32; 2
     symmetric_chamfer(&centred_on(input, &posed), &posed)
 }
 
+/// How the draped garment's arms fit the scan best, and how far it is from the scan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmFit {
+    /// The arm angles from the body (left, right; degrees, 90 the T-pose).
+    pub angles_deg: [f32; 2],
+    /// The symmetric Chamfer distance (cm) at those angles.
+    pub chamfer_cm: f64,
+    /// The same distance with the arms in the T-pose.
+    pub t_pose_chamfer_cm: f64,
+}
+
 /// The scan's pose as the draped garment's surface `surface` (each point's class slot in
 /// `slots`) best matches `input`: the arm angles (left, right) of [`ARM_ANGLES_DEG`] whose
 /// turned-down surface has the least symmetric Chamfer distance (cm) to `input`, centroids put
-/// together, and that distance; `None` when either cloud is empty. Both arms are fitted alike
-/// first, then the two together within [`ARM_SPREAD_DEG`] of that angle.
-pub fn fitted_arms(surface: &[Vec3], slots: &[u8], input: &[Vec3]) -> Option<([f32; 2], f64)> {
-    let best = |candidates: &mut dyn Iterator<Item = [f32; 2]>| {
-        candidates
-            .filter_map(|angles| Some((angles, posed_chamfer(surface, slots, input, angles)?)))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-    };
-    let ([alike, _], _) = best(&mut ARM_ANGLES_DEG.iter().map(|&a| [a, a]))?;
+/// together; `None` when either cloud is empty. Both arms are fitted alike first, then the two
+/// together within [`ARM_SPREAD_DEG`] of that angle.
+pub fn fitted_arms(surface: &[Vec3], slots: &[u8], input: &[Vec3]) -> Option<ArmFit> {
+    let alike: Vec<([f32; 2], f64)> = ARM_ANGLES_DEG
+        .iter()
+        .map(|&a| Some(([a, a], posed_chamfer(surface, slots, input, [a, a])?)))
+        .collect::<Option<_>>()?;
+    // The first angle tried is the T-pose.
+    let t_pose_chamfer_cm = alike.first()?.1;
+    let least =
+        |tried: &mut dyn Iterator<Item = ([f32; 2], f64)>| tried.min_by(|a, b| a.1.total_cmp(&b.1));
+    let ([best, _], _) = least(&mut alike.iter().copied())?;
     let near: Vec<f32> = ARM_ANGLES_DEG
         .into_iter()
-        .filter(|a| (a - alike).abs() <= ARM_SPREAD_DEG)
+        .filter(|a| (a - best).abs() <= ARM_SPREAD_DEG)
         .collect();
-    best(&mut near.iter().flat_map(|&l| near.iter().map(move |&r| [l, r])))
+    let (angles_deg, chamfer_cm) = least(&mut near.iter().flat_map(|&l| {
+        near.iter().filter_map(move |&r| {
+            let angles = [l, r];
+            Some((angles, posed_chamfer(surface, slots, input, angles)?))
+        })
+    }))?;
+    Some(ArmFit {
+        angles_deg,
+        chamfer_cm,
+        t_pose_chamfer_cm,
+    })
 }
 
 #[cfg(test)]
@@ -232,10 +256,11 @@ mod tests {
         let as_vec = |p: &[[f32; 3]]| -> Vec<Vec3> {
             p.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
         };
-        let (angles, chamfer) = fitted_arms(&as_vec(&points), &slots, &as_vec(&scan)).unwrap();
-        assert_eq!(angles, [50.0, 35.0]);
-        assert!(chamfer < 1e-3, "{chamfer}");
-        let (t_pose, _) = fitted_arms(&as_vec(&points), &slots, &as_vec(&points)).unwrap();
-        assert_eq!(t_pose, [90.0; 2]);
+        let fit = fitted_arms(&as_vec(&points), &slots, &as_vec(&scan)).unwrap();
+        assert_eq!(fit.angles_deg, [50.0, 35.0]);
+        assert!(fit.chamfer_cm < 1e-3, "{fit:?}");
+        assert!(fit.t_pose_chamfer_cm > 1.0, "{fit:?}");
+        let t_pose = fitted_arms(&as_vec(&points), &slots, &as_vec(&points)).unwrap();
+        assert_eq!(t_pose.angles_deg, [90.0; 2]);
     }
 }

@@ -9,13 +9,13 @@ use anyhow::{Context, Result};
 use drape::Vec3;
 use drape::body::{Body, BodyPose, body_for};
 use drape::cloth::Cloth;
-use drape::cloud::{sample_surface, symmetric_chamfer};
+use drape::cloud::sample_surface;
 use drape::drape::{DrapeParams, drape};
 use drape::points_file::NO_SLOT;
 use pattern::Pattern;
 use predict::SAMPLING_SEED;
 
-use crate::body_fit::{centroid, fitted_arms, shift_onto_body, shifted};
+use crate::body_fit::{fitted_arms, shift_onto_body, shifted};
 
 /// Points of each cloud that the Chamfer distance compares: as many as the network is given of
 /// a scan, so that the spacing of the draped garment's sample (about 1.5 cm on a tee) adds
@@ -77,17 +77,15 @@ pub fn drape_back(
         .iter()
         .map(|&l| slot_of_panel[l as usize])
         .collect();
-    let offset = centroid(&sample.points) - centroid(&input);
-    let moved: Vec<Vec3> = input.iter().map(|p| *p + offset).collect();
     let fitted = fitted_arms(&sample.points, &slots, &input);
     Ok(DrapeBack {
         body,
         passed: draped.accepted(),
         failed_checks: draped.rejections.iter().map(|r| r.to_string()).collect(),
         shift_cm,
-        arm_angles_deg: fitted.map(|(angles, _)| angles),
-        chamfer_cm: fitted.map(|(_, chamfer)| chamfer),
-        t_pose_chamfer_cm: symmetric_chamfer(&moved, &sample.points),
+        arm_angles_deg: fitted.map(|f| f.angles_deg),
+        chamfer_cm: fitted.map(|f| f.chamfer_cm),
+        t_pose_chamfer_cm: fitted.map(|f| f.t_pose_chamfer_cm),
         cloth: draped.cloth,
     })
 }
