@@ -1,5 +1,5 @@
 //! `tailor wild DIR --out OUTDIR`: the drape-back check on a folder holding the tee sample (made
-//! by our simulator), the same tee raised 1.12 m, a tee made elsewhere (tests/fixtures/wild) and a
+//! by our simulator), the same tee raised 112 cm, a tee made elsewhere (tests/fixtures/wild) and a
 //! broken file.
 
 mod common;
@@ -8,6 +8,9 @@ use std::fs;
 use std::path::Path;
 
 use common::{csv_fields, scratch, tailor};
+use drape::cloth::Cloth;
+use drape::glb::write_glb;
+use drape::{TriMesh, Vec3};
 
 #[test]
 fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_its_error() {
@@ -24,7 +27,7 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
     // The tee sample 1.12 m higher, as a file that puts the feet at the origin gives it.
     let raised = raised_glb(
         &fs::read(root.join("public/samples/tee.glb")).unwrap(),
-        1.12,
+        112.0,
     );
     fs::write(input.join("tee_raised.glb"), raised).unwrap();
     let out = scratch("wild", "out");
@@ -74,10 +77,26 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
     assert!(chamfer(own) > 0.0 && chamfer(own) < 3.0, "{own:?}");
     assert_eq!(own[7], "true", "{own:?}");
     assert!(own[8].is_empty(), "{own:?}");
-    let shift: Vec<f64> = own[6].split(' ').map(|v| v.parse().unwrap()).collect();
+    let shift_of =
+        |row: &[String]| -> Vec<f64> { row[6].split(' ').map(|v| v.parse().unwrap()).collect() };
+    let shift = shift_of(own);
     assert!(
         shift.len() == 3 && shift.iter().all(|d| d.abs() < 3.0),
         "{own:?}"
+    );
+    // Our own tee was draped with its arms out, and the fit finds them so.
+    let angles: Vec<f64> = own[4].split(' ').map(|a| a.parse().unwrap()).collect();
+    assert!(angles.iter().all(|&a| a >= 80.0), "{own:?}");
+    // Raised 112 cm, the same tee is moved 112 cm further down onto the body and lands as
+    // close as the tee itself.
+    let raised_shift = shift_of(raised);
+    assert!(
+        (raised_shift[1] - (shift[1] - 112.0)).abs() < 1.0,
+        "{own:?} {raised:?}"
+    );
+    assert!(
+        (chamfer(raised) - chamfer(own)).abs() < 0.3,
+        "{own:?} {raised:?}"
     );
     assert!(chamfer(wild).is_finite() && chamfer(wild) > 0.0, "{wild:?}");
     assert!(["true", "false"].contains(&wild[7].as_str()), "{wild:?}");
@@ -88,25 +107,22 @@ fn each_mesh_gets_its_frame_kinds_chamfer_distance_and_picture_and_a_broken_one_
     );
 }
 
-/// `glb` with its scene put under a node raised by `metres` along +Y.
-fn raised_glb(glb: &[u8], metres: f64) -> Vec<u8> {
-    let word = |at: usize| u32::from_le_bytes(glb[at..at + 4].try_into().unwrap()) as usize;
-    let json_length = word(12);
-    let mut json: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_length]).unwrap();
-    let roots = json["scenes"][0]["nodes"].clone();
-    let nodes = json["nodes"].as_array_mut().unwrap();
-    nodes.push(serde_json::json!({ "children": roots, "translation": [0.0, metres, 0.0] }));
-    let raised = nodes.len() - 1;
-    json["scenes"][0]["nodes"] = serde_json::json!([raised]);
-    let mut text = serde_json::to_vec(&json).unwrap();
-    text.resize(text.len().div_ceil(4) * 4, b' ');
-    let rest = &glb[20 + json_length..];
-    let mut out = Vec::new();
-    out.extend_from_slice(&glb[..8]);
-    out.extend_from_slice(&((20 + text.len() + rest.len()) as u32).to_le_bytes());
-    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-    out.extend_from_slice(&glb[16..20]);
-    out.extend_from_slice(&text);
-    out.extend_from_slice(rest);
-    out
+/// `glb` read by the project's reader and written again by its writer (in metres) with every
+/// vertex `cm` higher.
+fn raised_glb(glb: &[u8], cm: f32) -> Vec<u8> {
+    let scan = scan_import::read_scan(glb).unwrap();
+    let positions = scan
+        .positions
+        .iter()
+        .map(|p| Vec3::new(p[0], p[1] + cm, p[2]))
+        .collect::<Vec<_>>();
+    write_glb(&Cloth {
+        labels: vec![0; positions.len()],
+        mesh: TriMesh {
+            positions,
+            triangles: scan.triangles,
+        },
+        panel_names: vec!["scan".into()],
+        stitches: Vec::new(),
+    })
 }
