@@ -5,6 +5,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 
 use pattern::{Pattern, rotation};
 
+use crate::body_shape::{BodyShape, Build, build_positions};
 use crate::mesh::TriMesh;
 use crate::obj::parse_obj;
 use crate::sdf::SdfGrid;
@@ -129,7 +130,44 @@ impl Body {
         };
         cell.get_or_init(|| Body::load(pose))
     }
+
+    /// The shipped body in the proportions of `shape` ([`BodyShape::proportions`]: its
+    /// build, and its girth for its height), at the average height; built once per process for
+    /// each, and the shipped body itself for [`BodyShape::AVERAGE`].
+    pub fn proportioned(pose: BodyPose, shape: BodyShape) -> &'static Body {
+        let shape = shape.proportions();
+        if shape == BodyShape::AVERAGE {
+            return Body::shared(pose);
+        }
+        type Slot = Arc<OnceLock<&'static Body>>;
+        static SHAPED: OnceLock<Mutex<HashMap<(BodyPose, ShapeKey), Slot>>> = OnceLock::new();
+        let slot = SHAPED
+            .get_or_init(Default::default)
+            .lock()
+            .expect("shaped-body cache")
+            .entry((pose, shape.key()))
+            .or_default()
+            .clone();
+        slot.get_or_init(|| {
+            let mesh = shaped_mesh_with(pose, shape, &girth_scale);
+            Box::leak(Box::new(Body::from_mesh(mesh, BODY_SDF_CELL)))
+        })
+    }
+
+    /// This body scaled by `s` about the origin, with its distance grid scaled exactly
+    /// ([`SdfGrid::scaled`]) rather than built again.
+    pub fn scaled(&self, s: f32) -> Body {
+        let mut mesh = self.mesh.clone();
+        mesh.scale(s);
+        Body {
+            mesh,
+            sdf: self.sdf.scaled(s),
+        }
+    }
 }
+
+/// What tells body shapes apart, see [`BodyShape::key`].
+type ShapeKey = (Build, i32, i32);
 
 /// The shipped body's surface in the templates' frame, without a distance grid: metres to cm,
 /// height scaled by [`BODY_HEIGHT_SCALE`] with the feet at [`BODY_FEET_Y`], sections reshaped
@@ -142,7 +180,18 @@ pub fn aligned_mesh(pose: BodyPose) -> TriMesh {
 /// [`aligned_mesh`] with the girth profile `scale` (height to factor) instead of
 /// [`GIRTH_PROFILE`]; the arms keep the profile's shoulder width.
 pub fn aligned_mesh_with(pose: BodyPose, scale: &dyn Fn(f32) -> f32) -> TriMesh {
+    shaped_mesh_with(pose, BodyShape::AVERAGE, scale)
+}
+
+/// [`aligned_mesh_with`] for a body of another shape: the build's proportions
+/// ([`build_positions`]) before the alignment, its height and girth after
+/// ([`BodyShape::resize`]; the T-pose's arms, along x, grow with the girth as the graded
+/// sleeves do).
+pub fn shaped_mesh_with(pose: BodyPose, shape: BodyShape, scale: &dyn Fn(f32) -> f32) -> TriMesh {
     let mut mesh = parse_obj(pose.obj_text()).expect("shipped body OBJ is valid");
+    if shape.build != Build::Average {
+        mesh.positions = build_positions(shape.build, &mesh.positions, pose == BodyPose::TPose);
+    }
     for p in &mut mesh.positions {
         *p = fit_girth(
             Vec3::new(
@@ -155,6 +204,11 @@ pub fn aligned_mesh_with(pose: BodyPose, scale: &dyn Fn(f32) -> f32) -> TriMesh 
     }
     spread_legs(&mut mesh);
     raise_crotch(&mut mesh);
+    if shape != BodyShape::AVERAGE {
+        for p in &mut mesh.positions {
+            *p = shape.resize(*p);
+        }
+    }
     mesh
 }
 
@@ -253,37 +307,60 @@ pub fn waistband_of(pattern: &Pattern) -> Option<(f32, f32)> {
 /// [`WAIST_FIT_SLOPE`] above and below. Fitted bodies are built once per process for each
 /// band height (1 cm steps) and girth ([`WAIST_FIT_STEP`]).
 pub fn body_for(pattern: &Pattern, pose: BodyPose) -> &'static Body {
-    let shared = Body::shared(pose);
     let Some((y, length)) = waistband_of(pattern) else {
-        return shared;
+        return Body::shared(pose);
     };
+    fitted_to_band(pose, BodyShape::AVERAGE, y, length)
+}
+
+/// [`body_for`] on a body of another shape: the body in the shape's proportions
+/// ([`Body::proportioned`]), its waist taken in to the pattern's waistband (the pattern graded
+/// to the shape) when that is too short for it, then scaled to the shape's height.
+pub fn body_of_shape_for(pattern: &Pattern, pose: BodyPose, shape: BodyShape) -> Body {
+    let s = shape.height;
+    let proportioned = match waistband_of(pattern) {
+        None => Body::proportioned(pose, shape),
+        Some((y, length)) => fitted_to_band(pose, shape, y / s, length / s),
+    };
+    proportioned.scaled(s)
+}
+
+/// The body in the proportions of `shape` at the average height, with its waist taken in to a
+/// band at height `y` of `length` (cm, both at the average height) when the band is too short
+/// for it, see [`body_for`].
+fn fitted_to_band(pose: BodyPose, shape: BodyShape, y: f32, length: f32) -> &'static Body {
+    let base_body = Body::proportioned(pose, shape);
     let y = y.round();
-    let base = girth_at(&shared.mesh, y);
+    let base = girth_at(&base_body.mesh, y);
     let target = ((WAIST_FIT_SHARE * length) / WAIST_FIT_STEP).floor() * WAIST_FIT_STEP;
     if base <= 0.0 || target >= base {
-        return shared;
+        return base_body;
     }
-    type Key = (BodyPose, i32, i32);
+    type Key = (BodyPose, ShapeKey, i32, i32);
     type Slot = Arc<OnceLock<&'static Body>>;
     static FITTED: OnceLock<Mutex<HashMap<Key, Slot>>> = OnceLock::new();
+    let shape = shape.proportions();
     let slot = FITTED
         .get_or_init(Default::default)
         .lock()
         .expect("fitted-body cache")
-        .entry((pose, y as i32, target as i32))
+        .entry((pose, shape.key(), y as i32, target as i32))
         .or_default()
         .clone();
-    slot.get_or_init(|| Box::leak(Box::new(waist_fitted(pose, y, target / base))))
+    slot.get_or_init(|| Box::leak(Box::new(waist_fitted(pose, shape, y, target / base))))
 }
 
-/// The shipped body with its girth at height `y` scaled by `factor` (< 1) relative to
-/// [`GIRTH_PROFILE`], see [`body_for`].
-pub fn waist_fitted(pose: BodyPose, y: f32, factor: f32) -> Body {
+/// The body in the proportions of `shape` (at the average height) with its girth at height `y`
+/// scaled by `factor` (< 1) relative to [`GIRTH_PROFILE`], see [`body_for`].
+pub fn waist_fitted(pose: BodyPose, shape: BodyShape, y: f32, factor: f32) -> Body {
     let scale = move |h: f32| {
         let reach = (h - y - WAIST_FIT_HALF_HEIGHT).max(0.0);
         girth_scale(h) * (factor + WAIST_FIT_SLOPE * reach).min(1.0)
     };
-    Body::from_mesh(aligned_mesh_with(pose, &scale), BODY_SDF_CELL)
+    Body::from_mesh(
+        shaped_mesh_with(pose, shape.proportions(), &scale),
+        BODY_SDF_CELL,
+    )
 }
 
 /// The girth factor at height `y`, from [`GIRTH_PROFILE`].

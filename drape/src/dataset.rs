@@ -30,11 +30,13 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use pattern::grading::graded;
 use pattern::{classes, sampling, templates};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::body::{Body, BodyPose};
+use crate::body_shape::BodyShape;
 use crate::cloud::sample_surface;
 use crate::drape::{DrapeParams, drape};
 use crate::points_file::{LabelledCloud, NO_SLOT, encode};
@@ -57,8 +59,11 @@ pub struct DatagenConfig {
     pub points: usize,
     /// Samples drawn per item before it is given up as failed.
     pub attempts: u32,
-    /// The body.
+    /// The body's pose.
     pub pose: BodyPose,
+    /// Whether each garment is graded to and draped on a body of its own shape
+    /// ([`BodyShape::sample`] of its seed); all on the shipped body when false.
+    pub body_shapes: bool,
     /// Drape settings.
     pub drape: DrapeParams,
     /// Scan-imitation settings.
@@ -82,6 +87,7 @@ impl DatagenConfig {
             points: 4096,
             attempts: 4,
             pose: BodyPose::TPose,
+            body_shapes: false,
             drape: DrapeParams::default(),
             scan: ScanParams::default(),
             shard: None,
@@ -200,9 +206,20 @@ pub fn generate_item(
                 continue;
             }
         };
-        let body = match crate::body::waistband_of(&pattern) {
-            Some(_) => crate::body::body_for(&pattern, cfg.pose),
-            None => body,
+        let (pattern, shape) = if cfg.body_shapes {
+            let shape = BodyShape::sample(seed);
+            (graded(&pattern, shape.scale()), shape)
+        } else {
+            (pattern, BodyShape::AVERAGE)
+        };
+        let shaped;
+        let body = match (crate::body::waistband_of(&pattern), cfg.body_shapes) {
+            (None, false) => body,
+            (Some(_), false) => crate::body::body_for(&pattern, cfg.pose),
+            (_, true) => {
+                shaped = crate::body::body_of_shape_for(&pattern, cfg.pose, shape);
+                &shaped
+            }
         };
         let start = Instant::now();
         let draped = match drape(&pattern, body, &cfg.drape) {
@@ -241,7 +258,7 @@ pub fn generate_item(
         let masks = crate::masks_file::pattern_masks(&pattern, &slots);
         fs::write(dir.join("masks.bin"), crate::masks_file::encode(&masks))?;
         let q = draped.quality;
-        let meta = json!({
+        let mut meta = json!({
             "type": garment_type, "index": index, "accepted": true, "seed": seed, "attempt": attempt,
             "split": split_of(cfg.seed, garment_type, index).name(),
             "panels": cloth.panel_names, "slots": slots,
@@ -253,6 +270,12 @@ pub fn generate_item(
                 .map(|(y, _)| crate::body::girth_at(&body.mesh, y.round())),
             "scan_kept_share": kept_share, "rejected": rejected,
         });
+        if cfg.body_shapes {
+            // Rounded: the factors are steps of 0.02 and 0.04 and their product, in f32.
+            let round = |f: f32| (f64::from(f) * 1e4).round() / 1e4;
+            meta["body"] = json!({"build": shape.build.name(), "height": round(shape.height),
+                                  "girth": round(shape.girth)});
+        }
         fs::write(
             dir.join(DRAPE_LOG),
             json!({ "drape_ms": drape_ms }).to_string(),
@@ -412,6 +435,10 @@ pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
         serde_json::to_string_pretty(&json!({
             "format_version": 3, "seed": cfg.seed, "per_type": cfg.per_type, "per_unseen": cfg.items_of_type("dress"), "types": cfg.types,
             "points": cfg.points, "attempts": cfg.attempts, "body": cfg.pose.name(),
+            "body_shapes": cfg.body_shapes.then(|| json!({"builds": ["average", "female", "male"],
+                "height": crate::body_shape::HEIGHT_RANGE, "height_step": crate::body_shape::HEIGHT_STEP,
+                "proportion": crate::body_shape::PROPORTION_RANGE,
+                "proportion_step": crate::body_shape::PROPORTION_STEP})),
             "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_elevation_deg": cfg.scan.elevation,
             "scan_max_incidence_deg": cfg.scan.max_incidence, "scan_noise_cm": cfg.scan.noise,
             "point_files": "PTPC v1: magic, u32 version, u32 n, n*3 f32 cm, n u16 panel, n u8 slot",
@@ -541,6 +568,84 @@ pub fn summarize(metas: &[Value], elapsed_s: f64) -> Value {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The x and y extents (cm) of an item's surface sample.
+    fn cloud_extent(dir: &Path) -> (f32, f32) {
+        let bytes = fs::read(dir.join("points.bin")).expect("the item's points");
+        let cloud = crate::points_file::decode(&bytes)
+            .expect("a points file")
+            .cloud;
+        let span = |f: fn(&crate::vec3::Vec3) -> f32| {
+            let v: Vec<f32> = cloud.points.iter().map(f).collect();
+            v.iter().copied().fold(f32::MIN, f32::max) - v.iter().copied().fold(f32::MAX, f32::min)
+        };
+        (span(|p| p.x), span(|p| p.y))
+    }
+
+    #[test]
+    fn a_garment_on_a_body_of_its_own_shape_is_graded_to_it_and_says_which() {
+        let root = std::env::temp_dir().join(format!("drape-body-shapes-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&root);
+        let mut metas = Vec::new();
+        for shapes in [false, true] {
+            let mut cfg = DatagenConfig::new(root.join(shapes.to_string()), 1, 8);
+            cfg.points = 2048;
+            cfg.body_shapes = shapes;
+            let meta = generate_item(&cfg, Body::shared(cfg.pose), "tee_sleeveless", 0).unwrap();
+            assert_eq!(meta["accepted"], true, "{meta}");
+            metas.push(meta);
+        }
+        assert!(metas[0].get("body").is_none(), "{}", metas[0]);
+        let body = &metas[1]["body"];
+        let factor = |k: &str| body[k].as_f64().expect("a factor") as f32;
+        let (height, girth) = (factor("height"), factor("girth"));
+        assert!(["average", "female", "male"].contains(&body["build"].as_str().unwrap()));
+        // This seed's body is clearly fuller and taller than the shipped one (1.1648, 1.04).
+        assert!(girth > 1.1 && height > 1.03, "{body}");
+        // The same sampled design (same attempt), every panel graded by the shape's factors.
+        assert_eq!(metas[0]["attempt"], metas[1]["attempt"]);
+        let read = |shapes: bool| {
+            let dir = root
+                .join(shapes.to_string())
+                .join(item_dir("tee_sleeveless", 0));
+            let text = fs::read_to_string(dir.join("pattern.json")).unwrap();
+            (
+                pattern::Pattern::from_json(&text).unwrap(),
+                cloud_extent(&dir),
+            )
+        };
+        let ((plain, plain_cloud), (graded, graded_cloud)) = (read(false), read(true));
+        let span = |p: &pattern::Panel, f: fn(&kurbo::Point) -> f64| {
+            let v: Vec<f64> = p.vertices.iter().map(f).collect();
+            v.iter().copied().fold(f64::MIN, f64::max) - v.iter().copied().fold(f64::MAX, f64::min)
+        };
+        let ratio = |f: fn(&kurbo::Point) -> f64| {
+            span(&graded.panels["front"], f) / span(&plain.panels["front"], f)
+        };
+        let (width, length) = (ratio(|v| v.x), ratio(|v| v.y));
+        assert!(
+            (width - f64::from(girth)).abs() < 1e-3,
+            "front width x{width}, girth x{girth}"
+        );
+        assert!(
+            (length - f64::from(height)).abs() < 1e-3,
+            "front length x{length}"
+        );
+        // The draped garment is as much wider and longer, give or take how it falls.
+        let (wide, long) = (
+            graded_cloud.0 / plain_cloud.0,
+            graded_cloud.1 / plain_cloud.1,
+        );
+        assert!(
+            (wide / girth - 1.0).abs() < 0.06,
+            "cloud x{wide} for girth x{girth}"
+        );
+        assert!(
+            (long / height - 1.0).abs() < 0.06,
+            "cloud x{long} for height x{height}"
+        );
+        fs::remove_dir_all(&root).unwrap();
+    }
 
     #[test]
     fn seeds_are_stable_and_distinct() {

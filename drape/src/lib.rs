@@ -1,6 +1,7 @@
 //! Synthetic garments: a body, cloth draping of sewing patterns, scans and the training dataset.
 
 pub mod body;
+pub mod body_shape;
 pub mod checks;
 pub mod closest;
 pub mod cloth;

@@ -162,6 +162,18 @@ impl SdfGrid {
         }
     }
 
+    /// The grid of the mesh scaled by `s` about the origin: exactly the distances of this grid
+    /// scaled (the distance to a uniformly scaled surface is the scaled distance), at no cost
+    /// of building.
+    pub fn scaled(&self, s: f32) -> SdfGrid {
+        SdfGrid {
+            origin: self.origin * s,
+            cell: self.cell * s,
+            dims: self.dims,
+            values: self.values.iter().map(|v| v * s).collect(),
+        }
+    }
+
     /// The signed distance at `p`; points outside the grid get their distance to its box added.
     pub fn distance(&self, p: Vec3) -> f32 {
         self.distance_and_gradient(p).0

@@ -12,6 +12,7 @@ pub mod edge;
 pub mod export;
 pub mod garment_sets;
 pub mod geometry;
+pub mod grading;
 pub mod json;
 mod linear_solve;
 pub mod mask;

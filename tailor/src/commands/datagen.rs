@@ -36,6 +36,10 @@ pub struct Args {
     /// Points per cloud.
     #[arg(long, default_value_t = 4096)]
     points: usize,
+    /// Grade each garment to a body of its own shape (female, male or average build, height
+    /// and girth drawn over a human range) and drape it on that body.
+    #[arg(long)]
+    body_shapes: bool,
     /// Hide the progress bar.
     #[arg(long)]
     quiet: bool,
@@ -49,6 +53,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<ExitCode> {
     let mut cfg = DatagenConfig::new(&args.out, args.per_type, args.seed);
     cfg.points = args.points;
+    cfg.body_shapes = args.body_shapes;
     cfg.per_unseen = args.per_unseen;
     cfg.shard = args.shard.map(|s| (s.index, s.count));
     if !args.types.is_empty() {
