@@ -1,5 +1,6 @@
 //! Prints drape time per garment and dataset throughput on this machine:
-//! `cargo bench -p drape --bench throughput` (set `PER_TYPE`, default 2).
+//! `cargo bench -p drape --bench throughput` (set `PER_TYPE`, default 2; `BODY_SHAPES=1` drapes
+//! each garment on a body of its own shape, as `tailor datagen --body-shapes`).
 
 use drape::dataset::{DatagenConfig, run};
 
@@ -9,7 +10,9 @@ fn main() -> std::io::Result<()> {
         .and_then(|v| v.parse().ok())
         .unwrap_or(2);
     let out = std::env::temp_dir().join(format!("drape-bench-{}", std::process::id()));
-    let cfg = DatagenConfig::new(&out, per_type, 1);
+    let mut cfg = DatagenConfig::new(&out, per_type, 1);
+    cfg.body_shapes = std::env::var("BODY_SHAPES").is_ok_and(|v| v == "1");
+    println!("bodies of their own shapes: {}", cfg.body_shapes);
     let start = std::time::Instant::now();
     drape::Body::shared(cfg.pose);
     println!(

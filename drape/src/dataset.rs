@@ -12,7 +12,9 @@
 //!   the data because they differ from run to run.
 //! - `<type>/<index:05>/meta.json`: written last, so its presence marks the item done: whether
 //!   it was accepted, the seed and attempt used, the panels and their class slots, the quality
-//!   figures and every rejected attempt with its reasons.
+//!   figures and every rejected attempt with its reasons; with `body_shapes`, the body it was
+//!   graded to and draped on (`body`: build, height and girth factors, see
+//!   [`crate::body_shape`]).
 //! - `splits/{train,valid,test_seen,valid_unseen,test_unseen}.txt`: accepted item folders, one
 //!   per line. Seen types split 80/10/10 into train, valid and test_seen; unseen types, never
 //!   trained on, 30/70 into valid_unseen (for choosing recipes and checkpoints) and test_unseen.
@@ -430,21 +432,24 @@ fn sorted_dirs(dir: &Path) -> io::Result<Vec<PathBuf>> {
 /// the stats (times included).
 pub fn run(cfg: &DatagenConfig, progress: bool) -> io::Result<Value> {
     fs::create_dir_all(&cfg.out)?;
-    fs::write(
-        cfg.out.join("manifest.json"),
-        serde_json::to_string_pretty(&json!({
+    let mut manifest = json!({
             "format_version": 3, "seed": cfg.seed, "per_type": cfg.per_type, "per_unseen": cfg.items_of_type("dress"), "types": cfg.types,
             "points": cfg.points, "attempts": cfg.attempts, "body": cfg.pose.name(),
-            "body_shapes": cfg.body_shapes.then(|| json!({"builds": ["average", "female", "male"],
-                "height": crate::body_shape::HEIGHT_RANGE, "height_step": crate::body_shape::HEIGHT_STEP,
-                "proportion": crate::body_shape::PROPORTION_RANGE,
-                "proportion_step": crate::body_shape::PROPORTION_STEP})),
             "edge_cm": cfg.drape.edge, "scan_cameras": cfg.scan.cameras, "scan_elevation_deg": cfg.scan.elevation,
             "scan_max_incidence_deg": cfg.scan.max_incidence, "scan_noise_cm": cfg.scan.noise,
             "point_files": "PTPC v1: magic, u32 version, u32 n, n*3 f32 cm, n u16 panel, n u8 slot",
             "mask_files": "PTMK v1: magic, u32 version, u32 panels, u32 channels (fill, corners), u32 height, u32 width; per panel u8 slot, u8 0, u16 panel, u16 row0, col0, rows, cols, channels*rows*cols u8 (value*255), 0 outside the crop",
             "mask_frame": {"size": pattern::mask::MASK_SIZE, "cm_per_pixel": pattern::mask::CM_PER_PIXEL},
-        }))?,
+    });
+    if cfg.body_shapes {
+        use crate::body_shape::{HEIGHT_RANGE, HEIGHT_STEP, PROPORTION_RANGE, PROPORTION_STEP};
+        manifest["body_shapes"] = json!({"builds": ["average", "female", "male"],
+            "height": HEIGHT_RANGE, "height_step": HEIGHT_STEP,
+            "proportion": PROPORTION_RANGE, "proportion_step": PROPORTION_STEP});
+    }
+    fs::write(
+        cfg.out.join("manifest.json"),
+        serde_json::to_string_pretty(&manifest)?,
     )?;
     let body = Body::shared(cfg.pose);
     let (shard, shards) = cfg.shard.unwrap_or((0, 1));
