@@ -195,12 +195,17 @@ impl PatternPredictor {
     /// Recognizes a scan's cloud (pausing as [`Self::recognize`] does) and predicts the panels
     /// found, pausing after each step as [`Self::predict_paused`] does; the returned encoding
     /// serves every later edit. A scan in which the network sees no garment panel is an error
-    /// that says so, never an empty pattern.
+    /// that says so, never an empty pattern; so is a cloud (cm) plainly of no garment's size
+    /// ([`scan_import::size_refusal`]: a unit the user chose that is wrong), whatever the
+    /// network would make of it.
     pub async fn predict_cloud(
         &self,
         cloud: &[[f32; 3]],
         pause: impl AsyncFn(Stage),
     ) -> Result<(EncodedScan, PredictedPattern), PredictError> {
+        if let Some(why) = scan_import::size_refusal(scan_import::Extent::of_points(cloud)) {
+            return Err(PredictError(why));
+        }
         let recognized = self.recognize(cloud, &pause).await?;
         if let Some(error) = recognized.nothing_found() {
             return Err(error);

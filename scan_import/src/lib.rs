@@ -32,4 +32,4 @@ pub use limits::{MAX_FILE_BYTES, MAX_TRIANGLES, MAX_VERTICES};
 pub use mesh::ScanMesh;
 pub use read::{read_scan, read_scan_as};
 pub use sample::sample_points;
-pub use unit::{STANDARD_UNITS, Unit};
+pub use unit::{CHOSEN_UNIT_SLACK, Extent, STANDARD_UNITS, Unit, size_refusal};

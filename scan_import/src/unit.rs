@@ -143,9 +143,42 @@ impl Extent {
 
     /// Whether this extent (cm) is one an adult's garment can have.
     pub fn is_human(self) -> bool {
-        let within = |v: f32, (lo, hi): (f32, f32)| (lo..=hi).contains(&v);
+        self.is_human_within(1.0)
+    }
+
+    /// Whether this extent (cm) is within `slack` (a factor either way) of the sizes an adult's
+    /// garment can have.
+    fn is_human_within(self, slack: f32) -> bool {
+        let within = |v: f32, (lo, hi): (f32, f32)| (lo / slack..=hi * slack).contains(&v);
         within(self.across, ACROSS_CM) && within(self.tall, TALL_CM) && within(self.deep, DEEP_CM)
     }
+
+    /// The extent (cm) of a cloud of points, Y up.
+    pub fn of_points(points: &[[f32; 3]]) -> Extent {
+        let mut size = [0.0f32; 3];
+        for (axis, side) in size.iter_mut().enumerate() {
+            let values = points.iter().map(|p| p[axis]);
+            let (lo, hi) = values.fold((f32::MAX, f32::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            *side = (hi - lo).max(0.0);
+        }
+        Extent::of_box(size)
+    }
+}
+
+/// How far (a factor either way) a garment read in a unit the user chose may lie outside the
+/// sizes an adult's garment can have before it is refused: the choice is trusted unless it is
+/// plainly wrong (a cloud's box is also a little smaller than its mesh's).
+pub const CHOSEN_UNIT_SLACK: f32 = 1.5;
+
+/// Why a garment of `extent` (cm, as read) cannot be predicted, when it is plainly no
+/// garment's size (beyond [`CHOSEN_UNIT_SLACK`]); `None` when it may be one.
+pub fn size_refusal(extent: Extent) -> Option<String> {
+    (!extent.is_human_within(CHOSEN_UNIT_SLACK)).then(|| {
+        format!(
+            "read as it is, the scan is {extent} cm (across × tall × deep): no garment is that size (a garment is {}-{} cm across, {}-{} cm tall and {}-{} cm deep); is it in the units assumed?",
+            ACROSS_CM.0, ACROSS_CM.1, TALL_CM.0, TALL_CM.1, DEEP_CM.0, DEEP_CM.1
+        )
+    })
 }
 
 impl fmt::Display for Extent {
@@ -237,6 +270,27 @@ mod tests {
             tall: extent.tall * per_cm,
             deep: extent.deep * per_cm,
         }
+    }
+
+    #[test]
+    fn a_tee_read_in_a_wrong_unit_is_refused_with_its_size_and_a_slightly_small_one_is_not() {
+        // The tee's file in metres read as decimetres: a tenth of its size in cm.
+        let decimetres =
+            size_refusal(TEE_CM.in_cm(Unit::Millimetres)).expect("a tee 7.5 cm across is refused");
+        assert!(
+            decimetres.contains("7.470 × 5.470 × 3.430 cm"),
+            "{decimetres}"
+        );
+        assert!(
+            decimetres.ends_with("is it in the units assumed?"),
+            "{decimetres}"
+        );
+        assert!(size_refusal(TEE_CM).is_none());
+        // A vest a little narrower than the human range (a cloud's box is smaller than its
+        // mesh's) is left to the network; one half as wide again as that range's limit is not.
+        let narrow = |across: f32| Extent { across, ..TEE_CM };
+        assert!(size_refusal(narrow(24.0)).is_none());
+        assert!(size_refusal(narrow(19.0)).is_some());
     }
 
     #[test]

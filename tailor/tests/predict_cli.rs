@@ -116,7 +116,7 @@ fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
         stderr.contains("frame: read as metres, Y up, front towards +Z\n"),
         "{stderr}"
     );
-    // The tee read as decimetres is 7 cm across: no garment the network knows, and it says so.
+    // The tee read as decimetres is 7 cm across: no garment is that size, and it says so.
     let out = tailor(&["predict", TEE.as_str(), "--unit", "dm", "-o", "/dev/null"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stderr}");
@@ -125,6 +125,8 @@ fn frame_flags_replace_the_readers_assumptions_and_the_frame_is_printed() {
         "{stderr}"
     );
     assert!(stderr.contains("unit: decimetres, as chosen"), "{stderr}");
+    assert!(stderr.contains("the scan is 7.4"), "{stderr}");
+    assert!(stderr.contains("no garment is that size"), "{stderr}");
     assert!(stderr.contains("in the units assumed?"), "{stderr}");
     // Up given, front and back swapped, then a quarter turn about the vertical.
     let out = tailor(&[
