@@ -167,8 +167,10 @@ impl Extent {
 
 /// How far (a factor either way) a garment read in a unit the user chose may lie outside the
 /// sizes an adult's garment can have before it is refused: the choice is trusted unless it is
-/// plainly wrong (a cloud's box is also a little smaller than its mesh's).
-pub const CHOSEN_UNIT_SLACK: f32 = 1.5;
+/// plainly wrong. A unit a tenth too small or too large is refused; the neighbours of the right
+/// unit at 2.54 (cm and inches) are left to the network, as is a cloud whose box is a little
+/// smaller than its mesh's.
+pub const CHOSEN_UNIT_SLACK: f32 = 2.5;
 
 /// Why a garment of `extent` (cm, as read) cannot be predicted, when it is plainly no
 /// garment's size (beyond [`CHOSEN_UNIT_SLACK`]); `None` when it may be one.
@@ -286,11 +288,13 @@ mod tests {
             "{decimetres}"
         );
         assert!(size_refusal(TEE_CM).is_none());
-        // A vest a little narrower than the human range (a cloud's box is smaller than its
-        // mesh's) is left to the network; one half as wide again as that range's limit is not.
+        // A vest narrower than the human range (a cloud's box is smaller than its mesh's) is
+        // left to the network, down to 30 / 2.5 = 12 cm across.
         let narrow = |across: f32| Extent { across, ..TEE_CM };
-        assert!(size_refusal(narrow(24.0)).is_none());
-        assert!(size_refusal(narrow(19.0)).is_some());
+        assert!(size_refusal(narrow(13.0)).is_none());
+        assert!(size_refusal(narrow(11.0)).is_some());
+        // The tee in centimetres read as inches (190 cm across) is left to the network too.
+        assert!(size_refusal(TEE_CM.in_cm(Unit::Inches)).is_none());
     }
 
     #[test]
