@@ -395,9 +395,15 @@ fn fit_girth(p: Vec3, scale: &dyn Fn(f32) -> f32) -> Vec3 {
         ay + (p.y - ay) * ARM_GIRTH_SCALE,
         az + (p.z - az) * ARM_GIRTH_SCALE,
     );
-    let t = ((reach + 3.0) / 6.0).clamp(0.0, 1.0);
-    let t = t * t * (3.0 - 2.0 * t);
-    torso + (arm - torso) * t
+    torso + (arm - torso) * arm_share(p.x)
+}
+
+/// How much of a point `x` cm from the midline (aligned frame) moves as the arm rather than
+/// the torso: 0 up to 3 cm inside the shoulder joint ([`SHOULDER_X`]), 1 from 3 cm past it,
+/// smoothly between.
+pub(crate) fn arm_share(x: f32) -> f32 {
+    let t = ((x.abs() - SHOULDER_X + 3.0) / 6.0).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
 }
 
 /// Move the crotch and legs up by [`CROTCH_RAISE`], fading in over [`CROTCH_RAISE_SPAN`].

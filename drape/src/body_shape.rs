@@ -136,8 +136,8 @@ impl BodyShape {
 /// The build's vertices in `average` (metres, feet at y = 0, the pose of `average`): the
 /// average body's, moved by how the build differs from the average in the A-pose, at the
 /// average's height (the height is the shape's `height`, not the build's). In the T-pose the
-/// difference is turned with the arms, about z, blended in across the shoulder like
-/// `body::fit_girth`'s arm.
+/// difference is turned with the arms, about z, blended in across the shoulder as the arm's
+/// reshaping is (`body::arm_share`).
 pub fn build_positions(build: Build, average: &[Vec3], t_pose: bool) -> Vec<Vec3> {
     if build == Build::Average {
         return average.to_vec();
@@ -154,9 +154,8 @@ pub fn build_positions(build: Build, average: &[Vec3], t_pose: bool) -> Vec<Vec3
             if !t_pose {
                 return p + d;
             }
-            let reach = p.x.abs() * 100.0 - crate::body::SHOULDER_X;
-            let t = ((reach + 3.0) / 6.0).clamp(0.0, 1.0);
-            let angle = (t * t * (3.0 - 2.0 * t)) * A_POSE_ARM_DEGREES.to_radians() * p.x.signum();
+            let arm = crate::body::arm_share(p.x * 100.0);
+            let angle = arm * A_POSE_ARM_DEGREES.to_radians() * p.x.signum();
             let (s, c) = angle.sin_cos();
             p + Vec3::new(d.x * c - d.y * s, d.x * s + d.y * c, d.z)
         })

@@ -203,7 +203,8 @@ impl PatternPredictor {
         cloud: &[[f32; 3]],
         pause: impl AsyncFn(Stage),
     ) -> Result<(EncodedScan, PredictedPattern), PredictError> {
-        if let Some(why) = scan_import::size_refusal(scan_import::Extent::of_points(cloud)) {
+        let extent = scan_import::Bounds::of(cloud).map(|b| scan_import::Extent::of_box(b.size()));
+        if let Some(why) = extent.and_then(scan_import::size_refusal) {
             return Err(PredictError(why));
         }
         let recognized = self.recognize(cloud, &pause).await?;

@@ -152,17 +152,6 @@ impl Extent {
         let within = |v: f32, (lo, hi): (f32, f32)| (lo / slack..=hi * slack).contains(&v);
         within(self.across, ACROSS_CM) && within(self.tall, TALL_CM) && within(self.deep, DEEP_CM)
     }
-
-    /// The extent (cm) of a cloud of points, Y up.
-    pub fn of_points(points: &[[f32; 3]]) -> Extent {
-        let mut size = [0.0f32; 3];
-        for (axis, side) in size.iter_mut().enumerate() {
-            let values = points.iter().map(|p| p[axis]);
-            let (lo, hi) = values.fold((f32::MAX, f32::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
-            *side = (hi - lo).max(0.0);
-        }
-        Extent::of_box(size)
-    }
 }
 
 /// How far (a factor either way) a garment read in a unit the user chose may lie outside the
