@@ -2,9 +2,9 @@
 //!
 //! In headless Chromium on each compute path (WebGPU is SwiftShader here), the tee sample is
 //! chosen in the file picker `ROUNDS` times (the first also loads the weights), and after each
-//! prediction one sleeve is switched off and on again (two decoder-only edits), then both edits
-//! are undone and redone (prompts already decoded: the worker recalls the decoder's output,
-//! timed apart, since native has no such step to compare). The page times
+//! prediction one sleeve is switched off, then the other (two decoder-only edits), then both edits
+//! are undone (the first undo recalls the worker's decoder output, the second shows the first
+//! prediction again: timed apart, since native has no such step to compare). The page times
 //! its own steps on the performance timeline (`web/src/stopwatch.rs`: `pt:prediction`,
 //! `pt:edit` and their steps), from the file chosen to the pattern drawn; a `longtask`
 //! observer records every main-thread block of 50 ms or more. Natively, on one thread, the same
@@ -30,8 +30,9 @@ use serde_json::{Value, json};
 
 /// The tee sample's panels.
 const TEE_PANELS: usize = 6;
-/// The slot the edits switch off and on again (a sleeve of the tee).
+/// The slots the edits switch off, one after the other (the tee's sleeves).
 const EDITED_SLOT: usize = 3;
+const OTHER_EDITED_SLOT: usize = 4;
 
 /// Targets of the issue on speed and size (CPU path).
 const PREDICTION_TARGET_MS: f64 = 500.0;
@@ -197,8 +198,8 @@ struct PageRun {
     first: Task,
     later: Table,
     edits: Table,
-    /// Undo and redo after the edits: back to prompts already decoded, so the worker recalls
-    /// the decoder's output instead of running the network.
+    /// Both edits undone: back to prompts already decoded, so the worker recalls the decoder's
+    /// output (or the page shows the first prediction again) instead of running the network.
     recalled: Table,
     fetched: Vec<String>,
     status: String,
@@ -225,12 +226,15 @@ async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
             None => first = Some(task),
             Some(_) => later.add(&task),
         }
-        for count in [TEE_PANELS - 1, TEE_PANELS] {
-            page.click(&format!("#slot-toggle-{EDITED_SLOT}")).await;
+        for (slot, count) in [
+            (EDITED_SLOT, TEE_PANELS - 1),
+            (OTHER_EDITED_SLOT, TEE_PANELS - 2),
+        ] {
+            page.click(&format!("#slot-toggle-{slot}")).await;
             page.wait_for_panel_count(count).await;
             edits.add(&take_task(&page, "edit").await);
         }
-        for (button, count) in [("#undo", TEE_PANELS - 1), ("#redo", TEE_PANELS)] {
+        for (button, count) in [("#undo", TEE_PANELS - 1), ("#undo", TEE_PANELS)] {
             page.click(button).await;
             page.wait_for_panel_count(count).await;
             recalled.add(&take_task(&page, "edit").await);
@@ -331,7 +335,9 @@ async fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
             longest_block: 0.0,
         });
         let on = Instruction::from_active(&recognized.found());
-        for instruction in [on.switched(EDITED_SLOT, false), on.clone()] {
+        let one_off = on.switched(EDITED_SLOT, false);
+        let both_off = one_off.switched(OTHER_EDITED_SLOT, false);
+        for instruction in [one_off, both_off] {
             let started = Instant::now();
             *last.borrow_mut() = started;
             let prompt = instruction_prompt(&instruction);
@@ -386,9 +392,9 @@ async fn bench() {
             println!("    {step:32} {ms:7.1} ms");
         }
         run.later.print("later predictions");
-        run.edits.print("edits (one sleeve off or on)");
+        run.edits.print("edits (one sleeve off, then the other)");
         run.recalled
-            .print("undo and redo of those edits (decoder output recalled, not a target)");
+            .print("both edits undone (decoder output recalled, not a target)");
         println!(
             "  longest main-thread block: {:.0} ms",
             run.later

@@ -353,18 +353,23 @@ fn repredict(
     if state.with_untracked(|s| s.shows_first_prediction(&instruction)) {
         // Shown after the browser has drawn the working state, as a decoding would be; unless
         // another edit came meanwhile.
+        // Timed as an edit (`pt:edit`, its step `recall`), as the benchmark reads every edit.
         progress.set(Progress::Working(Step::Predicting));
         leptos::task::spawn_local(async move {
+            let watch = Stopwatch::start("edit");
             yield_to_browser().await;
             if state.with_untracked(|s| s.instruction().as_ref() == Some(&instruction)) {
                 state.update(|s| {
                     s.restore_first(&instruction);
                 });
+                watch.lap("recall");
                 progress.set(Progress::Ready(
                     "The first prediction, shown again: the design is back to its first \
                      instruction."
                         .into(),
                 ));
+                draw_laps(&watch).await;
+                watch.finish();
             }
         });
         return;
