@@ -1,6 +1,7 @@
 //! The workspace's crate graph, read from `cargo metadata`: dependencies point one way, the
 //! page reaches the network only through `predict`, training stays out of `model` and of the
-//! browser build (both its modules), and the README's layout table names every crate.
+//! browser build (both its modules), the WebGPU module compiles the page module's crates as that
+//! module does, and the README's layout table names every crate.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
@@ -167,6 +168,67 @@ fn only_the_training_crate_enables_the_optimizer() {
     assert!(
         !model.iter().any(|f| f == "optim" || f == "autodiff"),
         "model enables {model:?}"
+    );
+}
+
+/// The crates that building app module `module` for wasm32 compiles, each with the feature sets
+/// it is compiled with (`cargo tree`, build dependencies and proc macros included).
+fn module_crates(module: &str) -> BTreeMap<String, BTreeSet<String>> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let output = Command::new(cargo)
+        .args(["tree", "--locked", "-p", module])
+        .args(["--target", "wasm32-unknown-unknown", "-e", "normal,build"])
+        .args(["--prefix", "none", "-f", "{p}|{f}"])
+        .current_dir(checkout_dir())
+        .output()
+        .expect("cargo tree runs");
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let mut crates: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+    for line in String::from_utf8_lossy(&output.stdout).lines() {
+        // `name vX.Y.Z [(path)]|feature,feature`, with ` (*)` after a crate shown before.
+        let line = line.trim_end_matches(" (*)");
+        if let Some((package, features)) = line.split_once('|') {
+            let name = package.split(' ').next().unwrap_or(package).to_string();
+            crates.entry(name).or_default().insert(features.to_string());
+        }
+    }
+    crates
+}
+
+#[test]
+fn the_webgpu_module_compiles_the_page_modules_crates_with_the_same_features() {
+    // Cargo resolves each module's features apart: a crate compiled with other features in the
+    // second build is compiled again there, with every crate above it. Only burn's WebGPU
+    // chain and the crates above it should differ (web_cpu's manifest lines up the rest).
+    let webgpu_chain = [
+        "burn",
+        "burn-backend",
+        "burn-core",
+        "burn-dispatch",
+        "burn-tensor",
+        "model",
+        "predict",
+        "web",
+    ];
+    let page = module_crates("web_cpu");
+    let webgpu = module_crates("web_gpu");
+    assert!(page.contains_key("leptos") && webgpu.contains_key("wgpu"));
+    let differing: Vec<String> = page
+        .iter()
+        .filter(|(name, _)| !webgpu_chain.contains(&name.as_str()))
+        .filter_map(|(name, sets)| {
+            let other = webgpu.get(name)?;
+            (!sets.is_subset(other)).then(|| format!("{name}: {sets:?} against {other:?}"))
+        })
+        .collect();
+    assert!(
+        differing.is_empty(),
+        "compiled with other features for the WebGPU module (turn them on in \
+         web_cpu/Cargo.toml): {differing:#?}"
     );
 }
 
