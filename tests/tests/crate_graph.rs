@@ -203,7 +203,7 @@ fn module_crates(module: &str) -> BTreeMap<String, BTreeSet<String>> {
 fn the_webgpu_module_compiles_the_page_modules_crates_with_the_same_features() {
     // Cargo resolves each module's features apart: a crate compiled with other features in the
     // second build is compiled again there, with every crate above it. Only burn's WebGPU
-    // chain and the crates above it should differ (web_cpu's manifest lines up the rest).
+    // chain and the crates above it should differ (the web crate's manifest lines up the rest).
     let webgpu_chain = [
         "burn",
         "burn-backend",
@@ -228,7 +228,7 @@ fn the_webgpu_module_compiles_the_page_modules_crates_with_the_same_features() {
     assert!(
         differing.is_empty(),
         "compiled with other features for the WebGPU module (turn them on in \
-         web_cpu/Cargo.toml): {differing:#?}"
+         web/Cargo.toml): {differing:#?}"
     );
 }
 
