@@ -10,21 +10,28 @@ use std::process::Command;
 use e2e::checkout_dir;
 use serde_json::Value;
 
+/// What `cargo ARGS` prints in the checkout, failing the test with cargo's message if it fails.
+fn cargo_output(args: &[&str]) -> Vec<u8> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let output = Command::new(cargo)
+        .args(args)
+        .current_dir(checkout_dir())
+        .output()
+        .expect("cargo runs");
+    assert!(
+        output.status.success(),
+        "cargo {}: {}",
+        args.join(" "),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    output.stdout
+}
+
 /// `cargo metadata` of the workspace, as `Cargo.lock` pins it (the first run on a machine
 /// downloads the manifests of the packages that no build here needs, such as Android's).
 fn metadata() -> Value {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let output = Command::new(cargo)
-        .args(["metadata", "--format-version", "1", "--locked"])
-        .current_dir(checkout_dir())
-        .output()
-        .expect("cargo metadata runs");
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).expect("cargo metadata writes JSON")
+    let output = cargo_output(&["metadata", "--format-version", "1", "--locked"]);
+    serde_json::from_slice(&output).expect("cargo metadata writes JSON")
 }
 
 /// One workspace crate: its folder and its dependencies on other workspace crates.
@@ -174,21 +181,22 @@ fn only_the_training_crate_enables_the_optimizer() {
 /// The crates that building app module `module` for wasm32 compiles, each with the feature sets
 /// it is compiled with (`cargo tree`, build dependencies and proc macros included).
 fn module_crates(module: &str) -> BTreeMap<String, BTreeSet<String>> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let output = Command::new(cargo)
-        .args(["tree", "--locked", "-p", module])
-        .args(["--target", "wasm32-unknown-unknown", "-e", "normal,build"])
-        .args(["--prefix", "none", "-f", "{p}|{f}"])
-        .current_dir(checkout_dir())
-        .output()
-        .expect("cargo tree runs");
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let output = cargo_output(&[
+        "tree",
+        "--locked",
+        "-p",
+        module,
+        "--target",
+        "wasm32-unknown-unknown",
+        "-e",
+        "normal,build",
+        "--prefix",
+        "none",
+        "-f",
+        "{p}|{f}",
+    ]);
     let mut crates: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
-    for line in String::from_utf8_lossy(&output.stdout).lines() {
+    for line in String::from_utf8_lossy(&output).lines() {
         // `name vX.Y.Z [(path)]|feature,feature`, with ` (*)` after a crate shown before.
         let line = line.trim_end_matches(" (*)");
         if let Some((package, features)) = line.split_once('|') {
