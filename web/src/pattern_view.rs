@@ -37,15 +37,18 @@ pub fn PatternView(
     units: RwSignal<Units>,
     seam: RwSignal<bool>,
 ) -> impl IntoView {
+    // Read with `with`, not `get`: a sheet is many strings, and `get` copies them all.
     let sheet = Memo::new(move |_| {
-        shown.get().map(|p| {
-            let allowance = if seam.get() {
-                DEFAULT_SEAM_ALLOWANCE_CM
-            } else {
-                0.0
-            };
-            timed("draw:pattern sheet", || {
-                build_sheet(&p.pattern, |name| p.slot_of(name), allowance)
+        let allowance = if seam.get() {
+            DEFAULT_SEAM_ALLOWANCE_CM
+        } else {
+            0.0
+        };
+        shown.with(|p| {
+            p.as_ref().map(|p| {
+                timed("draw:pattern sheet", || {
+                    build_sheet(&p.pattern, |name| p.slot_of(name), allowance)
+                })
             })
         })
     });
@@ -57,7 +60,7 @@ pub fn PatternView(
     let current_view = move || {
         view_box
             .get()
-            .or_else(|| sheet.get().map(|s| s.size))
+            .or_else(|| sheet.with(|s| s.as_ref().map(|s| s.size)))
             .unwrap_or(Rect::new(0.0, 0.0, 100.0, 60.0))
     };
     let press = RwSignal::new(None::<Press>);
@@ -163,7 +166,7 @@ pub fn PatternView(
                     let v = current_view();
                     format!("{:.2} {:.2} {:.2} {:.2}", v.x0, v.y0, v.width(), v.height())
                 }
-                data-panel-count=move || sheet.get().map_or(0, |s| s.panels.len())
+                data-panel-count=move || sheet.with(|s| s.as_ref().map_or(0, |s| s.panels.len()))
                 data-units=move || units.get().name()
                 data-seam=move || seam.get().to_string()
                 on:wheel=on_wheel
@@ -384,17 +387,19 @@ fn PanelInfo(
 ) -> impl IntoView {
     move || {
         let name = selected.get()?;
-        let shown = shown.get()?;
-        let panel = shown.pattern.panel(&name)?;
-        let slot = shown
-            .slot_of(&name)
-            .and_then(slot_display_name)
-            .unwrap_or("no slot");
-        let text = format!(
-            "{name} ({slot}): {} edges, {:.0} cm²",
-            panel.edges.len(),
-            panel.area()
-        );
+        let text = shown.with(|shown| {
+            let shown = shown.as_ref()?;
+            let panel = shown.pattern.panel(&name)?;
+            let slot = shown
+                .slot_of(&name)
+                .and_then(slot_display_name)
+                .unwrap_or("no slot");
+            Some(format!(
+                "{name} ({slot}): {} edges, {:.0} cm²",
+                panel.edges.len(),
+                panel.area()
+            ))
+        })?;
         Some(view! { <p id="panel-info" class="hint" data-panel=name>{text}</p> })
     }
 }
@@ -404,13 +409,12 @@ fn PanelInfo(
 #[component]
 fn StitchWarnings(sheet: Memo<Option<Sheet>>, units: RwSignal<Units>) -> impl IntoView {
     move || {
-        let sheet = sheet.get()?;
-        if sheet.mismatches.is_empty() {
+        let mismatches = sheet.with(|s| s.as_ref().map(|s| s.mismatches.clone()))?;
+        if mismatches.is_empty() {
             return None;
         }
         let u = units.get();
-        let items = sheet
-            .mismatches
+        let items = mismatches
             .iter()
             .map(|m| {
                 let [a, b] = m
