@@ -35,13 +35,32 @@ pub fn ScanView(
     let canvas = NodeRef::<Canvas>::new();
     let orbit = RwSignal::new(Orbit::default());
     let drag = RwSignal::new(None::<(f64, f64)>);
+    // The canvas is drawn in the next frame, once however many changes came before it: a new
+    // pattern's elements are built in one task and the scan drawn in the frame's, so neither
+    // blocks the page for long, and a drag draws once a frame.
+    let frame_asked = StoredValue::new(false);
     Effect::new(move |_| {
-        let (points, outlines, orbit) = (points.get(), outlines.get(), orbit.get());
-        if let Some(canvas) = canvas.get() {
-            timed("draw:scan view", || {
-                draw(&canvas, &points, &outlines, orbit)
-            });
+        points.track();
+        outlines.track();
+        orbit.track();
+        if frame_asked.get_value() {
+            return;
         }
+        frame_asked.set_value(true);
+        request_animation_frame(move || {
+            frame_asked.set_value(false);
+            let inputs = (
+                canvas.get_untracked(),
+                points.try_get_untracked(),
+                outlines.try_get_untracked(),
+                orbit.try_get_untracked(),
+            );
+            if let (Some(canvas), Some(points), Some(outlines), Some(orbit)) = inputs {
+                timed("draw:scan view", || {
+                    draw(&canvas, &points, &outlines, orbit)
+                });
+            }
+        });
     });
     let on_down = move |ev: web_sys::PointerEvent| {
         if let Some(target) = ev
