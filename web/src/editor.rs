@@ -26,6 +26,7 @@ use crate::share_link::{ShareLink, design_fragment, open_fragment, share};
 use crate::sketch_pad::SketchPad;
 use crate::slot_toggles::SlotToggles;
 use crate::stopwatch::{Stopwatch, timed};
+use crate::task_later::one_task_later;
 use crate::units::Units;
 use crate::worker_protocol::{ComputeStatus, FromWorker, ToWorker, points_from_bytes};
 
@@ -276,10 +277,13 @@ pub fn Editor() -> impl IntoView {
         }
     });
 
+    // The controls beside the pattern follow it one task later (see `task_later`).
+    let instruction_beside = one_task_later(instruction);
+    let shown_beside = one_task_later(shown);
     // The chosen slot's panel as shown, the sketch pad's guide.
     let sketch_guide = Signal::derive(move || {
         let slot = sketch_slot.get();
-        shown.with(|s| {
+        shown_beside.with(|s| {
             let s = s.as_ref()?;
             let (name, _) = s.panel_slots.iter().find(|(_, at)| *at == slot)?;
             s.pattern.panels.get(name).map(|panel| panel.flatten(0.1))
@@ -320,10 +324,10 @@ pub fn Editor() -> impl IntoView {
                     <ScanView points=points outlines=outlines />
                     <HistoryButtons can_undo=can_undo can_redo=can_redo on_undo=on_undo on_redo=on_redo />
                     <PromptBox enabled=enabled on_edit=on_edit />
-                    <SlotToggles instruction=instruction on_edit=on_edit />
+                    <SlotToggles instruction=instruction_beside on_edit=on_edit />
                     <SketchPad enabled=enabled chosen=sketch_slot guide=sketch_guide on_edit=on_edit />
                     <ShareLink enabled=enabled link=link on_copy=on_copy />
-                    <ExportButtons shown=Signal::from(shown) settings=settings png_dpi=png_dpi stem=stem message=message />
+                    <ExportButtons shown=shown_beside settings=settings png_dpi=png_dpi stem=stem message=message />
                 </div>
                 <div class="main">
                     <PatternView shown=Signal::from(shown) selected=selected units=units seam=seam />

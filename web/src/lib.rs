@@ -32,6 +32,7 @@ mod sketch_pad;
 mod slot_toggles;
 mod startup;
 mod stopwatch;
+mod task_later;
 mod units;
 mod worker_protocol;
 

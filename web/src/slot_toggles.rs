@@ -9,14 +9,15 @@ use crate::palette::slot_colour;
 /// One on/off switch per class slot (`#slot-toggle-N`); a change is an edit.
 #[component]
 pub fn SlotToggles(
-    instruction: Memo<Option<Instruction>>,
+    instruction: Signal<Option<Instruction>>,
     on_edit: Callback<Edit>,
 ) -> impl IntoView {
     let state = move |slot: usize| {
-        instruction
-            .get()
-            .and_then(|i| i.slots.get(slot).cloned())
-            .unwrap_or(SlotState::Off)
+        instruction.with(|i| {
+            i.as_ref()
+                .and_then(|i| i.slots.get(slot).cloned())
+                .unwrap_or(SlotState::Off)
+        })
     };
     let toggles = (0..PANEL_CLASS_COUNT)
         .map(|slot| {
@@ -28,7 +29,7 @@ pub fn SlotToggles(
                         type="checkbox"
                         id=id
                         prop:checked=move || state(slot).is_on()
-                        prop:disabled=move || instruction.get().is_none()
+                        prop:disabled=move || instruction.with(Option::is_none)
                         on:change=move |ev| on_edit.run(Edit::Toggle { slot, on: event_target_checked(&ev) })
                     />
                     <span class="swatch" style=format!("background:{}", slot_colour(Some(slot)))></span>
