@@ -8,7 +8,9 @@
 //! its own steps on the performance timeline (`web/src/stopwatch.rs`: `pt:prediction`,
 //! `pt:edit` and their steps), from the file chosen to the pattern drawn; a `longtask`
 //! observer records every main-thread block of 50 ms or more. Natively, on one thread, the same
-//! file goes through the same steps with the same weights. First-load bytes are the gzipped
+//! file goes through the same steps with the same weights, one native round after each of the
+//! CPU path's rounds, so that both are timed on the machine as it is then (its speed drifts by
+//! half from one minute to the next here). First-load bytes are the gzipped
 //! sizes of what a first visit on the CPU path fetches: the page's own requests, the service
 //! worker's precache and one sample (the WebGPU module, which only a visit with a hardware
 //! adapter fetches, is given apart).
@@ -18,7 +20,7 @@
 
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use design::Instruction;
@@ -205,7 +207,13 @@ struct PageRun {
     status: String,
 }
 
-async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
+/// Runs `rounds` rounds on the page in `mode`, and one round of `native` after each.
+async fn run_page(
+    mode: ComputeMode,
+    scan: &Path,
+    rounds: usize,
+    mut native: Option<&mut Native>,
+) -> PageRun {
     let page = EditorPage::open(mode).await;
     let status = page
         .script(r#"return document.getElementById("compute-status").textContent;"#)
@@ -238,6 +246,9 @@ async fn run_page(mode: ComputeMode, scan: &Path, rounds: usize) -> PageRun {
             page.click(button).await;
             page.wait_for_panel_count(count).await;
             recalled.add(&take_task(&page, "edit").await);
+        }
+        if let Some(native) = native.as_mut() {
+            native.round().await;
         }
     }
     if mode == ComputeMode::Cpu {
@@ -301,12 +312,30 @@ fn gzipped(bytes: &[u8]) -> usize {
 }
 
 /// The same work natively on one thread: read, sample, predict, and the same edits.
-async fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
-    let config = std::fs::read_to_string(dist.join("weights/personaltailor.config.json")).unwrap();
-    let weights = std::fs::read(dist.join("weights/personaltailor.bpk")).unwrap();
-    let predictor = PatternPredictor::from_bytes(&config, &weights, Device::flex()).unwrap();
-    let (mut predictions, mut edits) = (Table::default(), Table::default());
-    for _ in 0..rounds {
+struct Native {
+    predictor: PatternPredictor,
+    scan: PathBuf,
+    predictions: Table,
+    edits: Table,
+}
+
+impl Native {
+    /// The committed weights from `dist`, for the scan file `scan`.
+    fn new(dist: &Path, scan: &Path) -> Self {
+        let config =
+            std::fs::read_to_string(dist.join("weights/personaltailor.config.json")).unwrap();
+        let weights = std::fs::read(dist.join("weights/personaltailor.bpk")).unwrap();
+        Self {
+            predictor: PatternPredictor::from_bytes(&config, &weights, Device::flex()).unwrap(),
+            scan: scan.to_path_buf(),
+            predictions: Table::default(),
+            edits: Table::default(),
+        }
+    }
+
+    /// One prediction and the two edits, timed.
+    async fn round(&mut self) {
+        let (predictor, scan) = (&self.predictor, &self.scan);
         let steps = RefCell::new(Vec::new());
         let started = Instant::now();
         let last = RefCell::new(started);
@@ -329,7 +358,7 @@ async fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
             .await
             .unwrap();
         assert_eq!(predicted.pattern.panels.len(), TEE_PANELS);
-        predictions.add(&Task {
+        self.predictions.add(&Task {
             total: started.elapsed().as_secs_f64() * 1e3,
             steps: steps.take(),
             longest_block: 0.0,
@@ -345,14 +374,13 @@ async fn run_native(dist: &Path, scan: &Path, rounds: usize) -> (Table, Table) {
                 .predict_paused(&recognized.scan, &prompt, &pause)
                 .await
                 .unwrap();
-            edits.add(&Task {
+            self.edits.add(&Task {
                 total: started.elapsed().as_secs_f64() * 1e3,
                 steps: steps.take(),
                 longest_block: 0.0,
             });
         }
     }
-    (predictions, edits)
 }
 
 fn verdict(met: bool) -> &'static str {
@@ -380,9 +408,16 @@ async fn bench() {
     let scan = dist.join("samples/tee.glb");
     println!("page_bench: {} rounds on {}", rounds, dist.display());
 
+    let mut native = Native::new(&dist, &scan);
     let mut cpu = None;
     for (mode, name) in [(ComputeMode::Cpu, "cpu"), (ComputeMode::WebGpu, "webgpu")] {
-        let run = run_page(mode, &scan, rounds).await;
+        let run = run_page(
+            mode,
+            &scan,
+            rounds,
+            (mode == ComputeMode::Cpu).then_some(&mut native),
+        )
+        .await;
         println!("\npage, {name} mode: {}", run.status);
         println!(
             "  first prediction (weights loaded too): {:.0} ms",
@@ -409,8 +444,8 @@ async fn bench() {
     }
     let cpu = cpu.expect("the CPU run");
 
-    let (native, native_edits) = run_native(&dist, &scan, rounds).await;
-    println!("\nnative, one thread (flex), the same file and weights:");
+    let (native, native_edits) = (native.predictions, native.edits);
+    println!("\nnative, one thread (flex), the same file and weights, after each CPU round:");
     native.print("predictions");
     native_edits.print("edits");
 
