@@ -44,15 +44,14 @@ async fn assert_seams_trued(page: &EditorPage, at_least: usize, what: &str) {
     assert!(warnings.is_empty(), "{what}: {warnings:?}");
 }
 
-async fn a_sample_gives_its_panels(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn a_sample_gives_its_panels(page: &EditorPage) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
     assert_eq!(page.slots().await, TEE_SLOTS);
     let names: Vec<String> = page.panels().await.into_iter().map(|p| p.0).collect();
     assert!(names.contains(&"top_front".to_string()), "{names:?}");
-    assert_stitches_pair_up(&page).await;
+    assert_stitches_pair_up(page).await;
     // The network alone leaves the tee's stitched edges up to 2.4 cm apart.
-    assert_seams_trued(&page, 12, "the tee sample").await;
+    assert_seams_trued(page, 12, "the tee sample").await;
     let points = page
         .script(r##"return document.getElementById("scan-canvas").dataset.points;"##)
         .await;
@@ -97,18 +96,25 @@ async fn a_sample_gives_its_panels(mode: ComputeMode) {
         info[1].as_str().unwrap().contains("Front bodice"),
         "{info:?}"
     );
-    page.close().await;
+
+    // The settings as they were, for the flows after this one on the same page.
+    page.script(
+        r##"const s = document.getElementById("units"); s.value = "cm";
+           s.dispatchEvent(new Event("change")); return true;"##,
+    )
+    .await;
+    page.click("#seam-allowance").await;
+    assert_eq!(page.script(cut_lines).await.as_u64(), Some(6));
 }
 
-async fn toggling_the_sleeves_off_removes_them_and_undo_restores(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn toggling_the_sleeves_off_removes_them_and_undo_restores(page: &EditorPage) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
     for slot in SLEEVE_SLOTS {
         page.click_and_repredict(&format!("#slot-toggle-{slot}"))
             .await;
     }
     assert_eq!(page.slots().await, [0, 2]);
-    assert_stitches_pair_up(&page).await;
+    assert_stitches_pair_up(page).await;
 
     page.click_and_repredict("#undo").await;
     assert_eq!(page.slots().await, [0, 2, 6]);
@@ -121,14 +127,13 @@ async fn toggling_the_sleeves_off_removes_them_and_undo_restores(mode: ComputeMo
     page.wait_for_work_done().await;
     page.click_and_repredict("#undo").await;
     assert_eq!(page.slots().await, TEE_SLOTS);
-    assert_stitches_pair_up(&page).await;
+    assert_stitches_pair_up(page).await;
     page.watch_scan_status().await;
     page.press_undo_keys(true).await;
     page.wait_for_work_done().await;
     assert_eq!(page.slots().await, [0, 2, 4, 5, 6]);
     page.click_and_repredict("#redo").await;
     assert_eq!(page.slots().await, [0, 2, 5, 6]);
-    page.close().await;
 }
 
 /// The slots a garment type uses, sorted.
@@ -137,8 +142,7 @@ fn garment_slots(garment: &str) -> Vec<usize> {
     (0..active.len()).filter(|&s| active[s]).collect()
 }
 
-async fn a_prompt_changes_the_garment_and_undo_restores(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn a_prompt_changes_the_garment_and_undo_restores(page: &EditorPage) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
     page.type_prompt("make it a dress").await;
     page.wait_for_text("#prompt-preview", "dress").await;
@@ -146,17 +150,10 @@ async fn a_prompt_changes_the_garment_and_undo_restores(mode: ComputeMode) {
     let dress = garment_slots("dress");
     assert_ne!(dress, TEE_SLOTS);
     page.wait_for_slots(&dress).await;
-    assert_seams_trued(&page, 12, "the tee made a dress").await;
+    assert_seams_trued(page, 12, "the tee made a dress").await;
     page.click_and_repredict("#undo").await;
     page.wait_for_slots(&TEE_SLOTS).await;
-    page.close().await;
 }
-
-e2e::in_both_modes!(
-    a_prompt_changes_the_garment_and_undo_restores:
-    webgpu_a_prompt_makes_a_dress,
-    cpu_a_prompt_makes_a_dress
-);
 
 /// The drawn height (cm on the sheet) of panel `name`'s sewing line.
 async fn drawn_height(page: &EditorPage, name: &str) -> f64 {
@@ -168,14 +165,13 @@ async fn drawn_height(page: &EditorPage, name: &str) -> f64 {
     .unwrap()
 }
 
-async fn a_knee_length_skirt_shortens_the_dress_and_undo_restores_it(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn a_knee_length_skirt_shortens_the_dress_and_undo_restores_it(page: &EditorPage) {
     page.open_sample("dress", 8).await;
     let slots = page.slots().await;
     let before = page.outline("skirt_front").await.unwrap();
     let (front, back) = (
-        drawn_height(&page, "skirt_front").await,
-        drawn_height(&page, "skirt_back").await,
+        drawn_height(page, "skirt_front").await,
+        drawn_height(page, "skirt_back").await,
     );
     page.type_prompt("make the skirt knee-length").await;
     page.wait_for_text("#prompt-preview", "skirt: hem at the knee")
@@ -185,25 +181,17 @@ async fn a_knee_length_skirt_shortens_the_dress_and_undo_restores_it(mode: Compu
     // The dress sample's skirt ends about 5 cm below the templates' body's knee (natively the
     // two panels come out 8 and 10 cm shorter).
     let (front_after, back_after) = (
-        drawn_height(&page, "skirt_front").await,
-        drawn_height(&page, "skirt_back").await,
+        drawn_height(page, "skirt_front").await,
+        drawn_height(page, "skirt_back").await,
     );
     assert!(front_after < front - 3.0, "{front} -> {front_after}");
     assert!(back_after < back - 3.0, "{back} -> {back_after}");
-    assert_seams_trued(&page, 12, "the knee-length dress").await;
+    assert_seams_trued(page, 12, "the knee-length dress").await;
     page.click_and_repredict("#undo").await;
     assert_eq!(page.outline("skirt_front").await.unwrap(), before);
-    page.close().await;
 }
 
-e2e::in_both_modes!(
-    a_knee_length_skirt_shortens_the_dress_and_undo_restores_it:
-    webgpu_a_knee_length_skirt_shortens_the_dress,
-    cpu_a_knee_length_skirt_shortens_the_dress
-);
-
-async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn a_prompt_preview_names_unknown_words_before_it_applies(page: &EditorPage) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
     page.type_prompt("no sleeves with zorblax").await;
     let preview = page
@@ -222,7 +210,6 @@ async fn a_prompt_preview_names_unknown_words_before_it_applies(mode: ComputeMod
     assert_eq!(page.slots().await, [0, 2]);
     page.click_and_repredict("#undo").await;
     assert_eq!(page.slots().await, TEE_SLOTS);
-    page.close().await;
 }
 
 /// A folder of broken scans: each file's name, bytes and a phrase its message must contain.
@@ -274,8 +261,7 @@ fn broken_scans(dir: &std::path::Path) -> Vec<(PathBuf, &'static str)> {
         .collect()
 }
 
-async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(page: &EditorPage) {
     let dir = tempfile::tempdir().unwrap();
     let scans = broken_scans(dir.path());
     let mut previous: Option<String> = None;
@@ -304,7 +290,6 @@ async fn each_broken_scan_gives_its_message_and_the_page_stays_usable(mode: Comp
             previous = None;
         }
     }
-    page.close().await;
 }
 
 /// The lengths of every drawn edge summed, in cm, read from their titles ("…, edge 1: 23.4 cm").
@@ -332,9 +317,8 @@ async fn frame_line(page: &EditorPage) -> String {
 }
 
 async fn a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again(
-    mode: ComputeMode,
+    page: &EditorPage,
 ) {
-    let page = EditorPage::open(mode).await;
     // ChromeDriver takes only canonical paths.
     let tee = checkout_dir()
         .join("tests/fixtures/wild/gpg_tee_maya_units.glb")
@@ -343,14 +327,14 @@ async fn a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_agai
     page.watch_scan_status().await;
     page.upload(&tee).await;
     page.wait_for_work_done().await;
-    let assumed = frame_line(&page).await;
+    let assumed = frame_line(page).await;
     assert!(
         assumed.starts_with("Read as centimetres, Y up, front towards "),
         "{assumed}"
     );
     let panels = page.panels().await.len();
     assert_eq!(panels, 6, "a tee has six panels");
-    let before = drawn_edge_length(&page).await;
+    let before = drawn_edge_length(page).await;
 
     // Inches instead: the same file 2.54 times the size, predicted again at once (the network
     // sees a larger garment, so the pattern grows by about as much, not exactly).
@@ -361,11 +345,11 @@ async fn a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_agai
     )
     .await;
     page.wait_for_work_done().await;
-    let chosen = frame_line(&page).await;
+    let chosen = frame_line(page).await;
     assert!(chosen.starts_with("Read as inches, "), "{chosen}");
     page.wait_for_text("#scan-notes", "unit: inches, as chosen")
         .await;
-    let ratio = drawn_edge_length(&page).await / before;
+    let ratio = drawn_edge_length(page).await / before;
     assert!(
         (1.8..3.5).contains(&ratio),
         "edge lengths scaled by {ratio}"
@@ -375,51 +359,20 @@ async fn a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_agai
     page.watch_scan_status().await;
     page.click("#turn-y").await;
     page.wait_for_work_done().await;
-    let turned = frame_line(&page).await;
+    let turned = frame_line(page).await;
     assert!(turned.starts_with("Read as inches, Y up, "), "{turned}");
     assert_ne!(turned, chosen);
     page.watch_scan_status().await;
     page.click("#frame-as-read").await;
     page.wait_for_work_done().await;
-    assert_eq!(frame_line(&page).await, assumed);
+    assert_eq!(frame_line(page).await, assumed);
     assert_eq!(page.panels().await.len(), panels);
-    let again = drawn_edge_length(&page).await;
+    let again = drawn_edge_length(page).await;
     assert!(
         (again - before).abs() < 1e-6 * before,
         "{again} vs {before}"
     );
-    page.close().await;
 }
-
-e2e::in_both_modes!(
-    a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again:
-    webgpu_a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again,
-    cpu_a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again
-);
-
-e2e::in_both_modes!(
-    a_sample_gives_its_panels:
-    webgpu_a_sample_gives_its_panels,
-    cpu_a_sample_gives_its_panels
-);
-
-e2e::in_both_modes!(
-    toggling_the_sleeves_off_removes_them_and_undo_restores:
-    webgpu_toggling_the_sleeves_off_removes_them_and_undo_restores,
-    cpu_toggling_the_sleeves_off_removes_them_and_undo_restores
-);
-
-e2e::in_both_modes!(
-    a_prompt_preview_names_unknown_words_before_it_applies:
-    webgpu_a_prompt_preview_names_unknown_words,
-    cpu_a_prompt_preview_names_unknown_words
-);
-
-e2e::in_both_modes!(
-    each_broken_scan_gives_its_message_and_the_page_stays_usable:
-    webgpu_each_broken_scan_gives_its_message,
-    cpu_each_broken_scan_gives_its_message
-);
 
 /// The length in cm, on `panel`'s side, of its stitched edges sewn to `other`.
 async fn shared_seam_length(page: &EditorPage, panel: &str, other: &str) -> f64 {
@@ -445,10 +398,9 @@ async fn outlines(page: &EditorPage) -> Vec<(String, Option<String>)> {
     all
 }
 
-async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(page: &EditorPage) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
-    let first = outlines(&page).await;
+    let first = outlines(page).await;
     page.click("#pattern-svg g[data-panel='top_back'] .sewing-line")
         .await;
     let chosen = page
@@ -493,11 +445,11 @@ async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: Comput
         iou_after >= 0.9 && iou_after > iou_before + 0.05,
         "the back follows the sketch: IoU {iou_before:.3} before, {iou_after:.3} after"
     );
-    assert_seams_trued(&page, 12, "the tee with a sketched back").await;
+    assert_seams_trued(page, 12, "the tee with a sketched back").await;
     page.click_and_repredict("#undo").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
     assert_eq!(
-        outlines(&page).await,
+        outlines(page).await,
         first,
         "undo shows the first prediction again, every outline as it was"
     );
@@ -506,16 +458,14 @@ async fn a_sketched_panel_follows_its_sketch_and_undo_takes_it_back(mode: Comput
     assert_eq!(page.outline("top_back").await.unwrap(), sketched);
     page.click_and_repredict("#sketch-clear").await;
     wait_for_value(page.client(), &not_sketched, Duration::from_secs(10)).await;
-    page.close().await;
 }
 
-async fn a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows(mode: ComputeMode) {
-    let page = EditorPage::open(mode).await;
+async fn a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows(page: &EditorPage) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
-    let first = outlines(&page).await;
+    let first = outlines(page).await;
     let size = async |name: &str| page.outline_size(name).await.unwrap();
     let (sleeve, mirror) = (size("sleeve_lf").await, size("sleeve_rf").await);
-    let sewn_along = shared_seam_length(&page, "sleeve_lb", "sleeve_lf").await;
+    let sewn_along = shared_seam_length(page, "sleeve_lb", "sleeve_lf").await;
     page.click("#pattern-svg g[data-panel='sleeve_lf'] .sewing-line")
         .await;
     // The tee's front sleeve runs along its panel's x, from the armhole at the right of the
@@ -541,7 +491,7 @@ async fn a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows(mode: Comp
     // its mirror image, grows as much.
     let (seams, seams_after) = (
         sewn_along,
-        shared_seam_length(&page, "sleeve_lb", "sleeve_lf").await,
+        shared_seam_length(page, "sleeve_lb", "sleeve_lf").await,
     );
     assert!(
         seams_after - seams > 0.7 * grown,
@@ -551,31 +501,18 @@ async fn a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows(mode: Comp
         (mirror_after.0 - mirror.0 - grown).abs() < 1.0,
         "the right sleeve grows as the left: {mirror:.1?} -> {mirror_after:.1?} cm, the left by {grown:.1} cm"
     );
-    assert_seams_trued(&page, 12, "the tee with a longer sleeve").await;
+    assert_seams_trued(page, 12, "the tee with a longer sleeve").await;
     page.click_and_repredict("#undo").await;
     assert_eq!(
-        outlines(&page).await,
+        outlines(page).await,
         first,
         "undo shows the first prediction again, every outline as it was"
     );
-    page.close().await;
 }
 
-e2e::in_both_modes!(
-    a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows:
-    webgpu_a_sleeve_drawn_longer_grows_and_its_partner_follows,
-    cpu_a_sleeve_drawn_longer_grows_and_its_partner_follows
-);
-
-e2e::in_both_modes!(
-    a_sketched_panel_follows_its_sketch_and_undo_takes_it_back:
-    webgpu_a_sketched_panel_follows_its_sketch,
-    cpu_a_sketched_panel_follows_its_sketch
-);
-
-#[tokio::test]
-async fn when_the_gpu_device_is_lost_the_page_moves_to_the_cpu_and_keeps_the_design() {
-    let page = EditorPage::open(ComputeMode::WebGpu).await;
+async fn when_the_gpu_device_is_lost_the_page_moves_to_the_cpu_and_keeps_the_design(
+    page: &EditorPage,
+) {
     page.open_sample("tee", TEE_SLOTS.len()).await;
     page.click_and_repredict("#slot-toggle-3").await;
     let before = page.slots().await;
@@ -603,5 +540,64 @@ async fn when_the_gpu_device_is_lost_the_page_moves_to_the_cpu_and_keeps_the_des
     );
     page.click_and_repredict("#undo").await;
     assert_eq!(page.slots().await, before, "undo still works");
+}
+
+/// Declares each flow as a test on the CPU path, on a page of its own.
+macro_rules! on_the_cpu {
+    ($($flow:ident: $test:ident),* $(,)?) => {$(
+        #[tokio::test]
+        async fn $test() {
+            let page = EditorPage::open(ComputeMode::Cpu).await;
+            $flow(&page).await;
+            page.close().await;
+        }
+    )*};
+}
+
+on_the_cpu!(
+    a_sample_gives_its_panels: cpu_a_sample_gives_its_panels,
+    toggling_the_sleeves_off_removes_them_and_undo_restores:
+        cpu_toggling_the_sleeves_off_removes_them_and_undo_restores,
+    a_prompt_changes_the_garment_and_undo_restores: cpu_a_prompt_makes_a_dress,
+    a_knee_length_skirt_shortens_the_dress_and_undo_restores_it:
+        cpu_a_knee_length_skirt_shortens_the_dress,
+    a_prompt_preview_names_unknown_words_before_it_applies:
+        cpu_a_prompt_preview_names_unknown_words,
+    each_broken_scan_gives_its_message_and_the_page_stays_usable:
+        cpu_each_broken_scan_gives_its_message,
+    a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again:
+        cpu_a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again,
+    a_sketched_panel_follows_its_sketch_and_undo_takes_it_back:
+        cpu_a_sketched_panel_follows_its_sketch,
+    a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows:
+        cpu_a_sleeve_drawn_longer_grows_and_its_partner_follows,
+);
+
+/// Every flow above on WebGPU, one after the other on one page, and last the GPU device lost.
+/// SwiftShader compiles the network's kernels anew for each page (about 20 s of its first
+/// prediction, where a later one takes 11 s), so the flows share the page that compiled them:
+/// each opens its own scan, and leaves the page's settings as it found them. The first flow
+/// that fails ends the test; its name is printed before it runs.
+#[tokio::test]
+async fn webgpu_every_flow_passes_on_one_page_and_a_lost_device_moves_it_to_the_cpu() {
+    let page = EditorPage::open(ComputeMode::WebGpu).await;
+    macro_rules! run {
+        ($($flow:ident),* $(,)?) => {$(
+            println!("webgpu: {}", stringify!($flow));
+            $flow(&page).await;
+        )*};
+    }
+    run!(
+        a_sample_gives_its_panels,
+        toggling_the_sleeves_off_removes_them_and_undo_restores,
+        a_prompt_changes_the_garment_and_undo_restores,
+        a_knee_length_skirt_shortens_the_dress_and_undo_restores_it,
+        a_prompt_preview_names_unknown_words_before_it_applies,
+        each_broken_scan_gives_its_message_and_the_page_stays_usable,
+        a_file_from_elsewhere_shows_its_frame_and_a_unit_override_predicts_again,
+        a_sketched_panel_follows_its_sketch_and_undo_takes_it_back,
+        a_sleeve_drawn_longer_grows_and_its_stitched_partner_follows,
+        when_the_gpu_device_is_lost_the_page_moves_to_the_cpu_and_keeps_the_design,
+    );
     page.close().await;
 }
