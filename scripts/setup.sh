@@ -90,11 +90,20 @@ ensure_slurm() {
 
 # Python's ezdxf, the second reader of the DXF-ASTM export in the tests.
 EZDXF_VERSION="1.4.5"
+ezdxf_version() { "$1" -c 'import ezdxf; print(ezdxf.__version__)' 2>/dev/null; }
 ensure_ezdxf() {
-  if [ "$(python3 -c 'import ezdxf; print(ezdxf.__version__)' 2>/dev/null)" != "$EZDXF_VERSION" ]; then
-    say "installing ezdxf $EZDXF_VERSION"
-    python3 -m pip install --quiet --root-user-action=ignore "ezdxf==$EZDXF_VERSION"
+  if [ "$(ezdxf_version python3)" = "$EZDXF_VERSION" ]; then
+    return
   fi
+  # Debian's own Python refuses pip installs (PEP 668), so ezdxf goes into a virtual environment
+  # of ours, whose python3 then comes first on PATH for the tests.
+  local venv="$HOME/.cache/personaltailor/python"
+  if [ "$(ezdxf_version "$venv/bin/python3")" != "$EZDXF_VERSION" ]; then
+    say "installing ezdxf $EZDXF_VERSION (in $venv)"
+    python3 -m venv "$venv" 2>/dev/null || { apt_install python3-venv && python3 -m venv "$venv"; }
+    "$venv/bin/python3" -m pip install --quiet "ezdxf==$EZDXF_VERSION"
+  fi
+  export PATH="$venv/bin:$PATH"
 }
 
 # The tools that turn the app's modules into the page: wasm-bindgen-cli, then Trunk.
