@@ -81,6 +81,8 @@ ensure_chromium() {
 
 # Debian's Slurm and munge, for the test that runs scripts/slurm/ on a single-node cluster.
 ensure_slurm() {
+  # The daemons live in sbin, which a user's PATH may leave out (local-cluster adds it too).
+  local PATH="$PATH:/usr/sbin:/sbin"
   if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null ||
     ! command -v munged >/dev/null || ! command -v sbatch >/dev/null; then
     say "installing Debian's slurm-wlm and munge"
