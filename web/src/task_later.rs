@@ -2,8 +2,6 @@
 //! that a new pattern's sheet is built in one task and the controls beside it in the next, and
 //! neither blocks the page for long (the first prediction built every element in one task).
 
-#[cfg(test)]
-use std::sync::Arc;
 use std::time::Duration;
 
 use leptos::prelude::*;
@@ -41,6 +39,7 @@ where
 mod tests {
     use super::*;
     use crate::browser::sleep_ms;
+    use std::sync::Arc;
     use std::sync::atomic::{AtomicUsize, Ordering};
     use wasm_bindgen::JsCast;
     use wasm_bindgen_test::*;
