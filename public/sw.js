@@ -1,8 +1,9 @@
 // PersonalTailor's service worker: precaches the app and its weights so that it works offline,
 // and keeps each sample once it has been opened, and the WebGPU module once the network worker
 // fetched it (only visits with a hardware WebGPU adapter do). The build
-// (web/build/write-service-worker.sh) fills in VERSION and PRECACHE from the files Trunk produced, hashed names included (samples and
-// the WebGPU module left out); a new build changes VERSION and so installs afresh.
+// (web/build/write-service-worker.sh) fills in VERSION and PRECACHE from the files it produced,
+// hashed names included (samples and the WebGPU module left out); a new build changes VERSION and
+// so installs afresh.
 const VERSION = "unbuilt";
 const PRECACHE = [];
 const CACHE_PREFIX = "personaltailor-";

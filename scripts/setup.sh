@@ -7,7 +7,6 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PATH"
 # One build cache per machine, outside any checkout, so that every clone builds warm.
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/personaltailor/target}"
-TRUNK_VERSION="0.21.14"
 
 # Each step's heading with the time since set-up began, to see where a cold run waits.
 say() { printf '\033[1m==> [%s] %s\033[0m\n' "$(date -u -d "@$((SECONDS))" +%H:%M:%S)" "$*"; }
@@ -46,10 +45,11 @@ SHIM
   export PATH="$shim:$PATH"
 }
 
-# wasm-bindgen-cli must equal the wasm-bindgen of Cargo.lock, or Trunk tries to download one.
+# wasm-bindgen-cli, which turns the app's modules into the page's (web/build/build_app.py) and runs
+# the web crate's wasm tests: at the version of Cargo.lock's wasm-bindgen, which it must equal.
 # Without its TLS stack (aws-lc, minutes of C): its test runner talks plain HTTP to ChromeDriver.
-# At opt-level 1 rather than its release profile's 3, to compile in less time; it still turns the
-# app's modules into the page's in seconds (the saving was not measured apart from the other builds).
+# At opt-level 1 rather than its release profile's 3, to compile in less time; it still binds the
+# app's modules in seconds (the saving was not measured apart from the other builds).
 ensure_wasm_bindgen() {
   local wanted
   wanted=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' "$repo_root/Cargo.lock")
@@ -58,18 +58,6 @@ ensure_wasm_bindgen() {
     say "installing wasm-bindgen-cli $wanted"
     CARGO_PROFILE_RELEASE_OPT_LEVEL=1 \
       cargo install wasm-bindgen-cli --version "$wanted" --no-default-features --force
-  fi
-}
-
-# Trunk without its TLS stacks and update check (it fetches nothing here: the tools above are
-# installed beforehand), and without its fat-LTO release profile: 13 minutes cold became about
-# 5 at opt-level 1. Unoptimised, to compile in less time still (not measured alone): its work here
-# is copying files and hashing them, a second or two.
-ensure_trunk() {
-  if [ "$(trunk --version 2>/dev/null | awk '{print $2}')" != "$TRUNK_VERSION" ]; then
-    say "installing trunk $TRUNK_VERSION"
-    CARGO_PROFILE_RELEASE_LTO=off CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_OPT_LEVEL=0 \
-      cargo install trunk --version "$TRUNK_VERSION" --locked --no-default-features --force
   fi
 }
 
@@ -109,14 +97,8 @@ ensure_ezdxf() {
   export PATH="$venv/bin:$PATH"
 }
 
-# The tools that turn the app's modules into the page: wasm-bindgen-cli, then Trunk.
-ensure_app_tools() {
-  ensure_wasm_bindgen
-  ensure_trunk
-}
-
-# The app's two wasm modules, compiled as `trunk build --release` compiles them (web/index.html:
-# the `wasm` profile, one crate at a time), so that Trunk then finds them built.
+# The app's two wasm modules, compiled as web/build/build_app.py compiles them (the `wasm`
+# profile, one crate at a time), so that it then finds them built.
 build_app_modules() {
   local crate
   for crate in web_cpu web_gpu; do

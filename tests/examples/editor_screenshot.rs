@@ -1,5 +1,5 @@
 //! Writes a screenshot of the editor on a sample: `cargo run -p e2e --example editor_screenshot
-//! -- web/docs/editor.png [garment]` after `trunk build`.
+//! -- web/docs/editor.png [garment]` after `python3 web/build/build_app.py`.
 
 use e2e::ComputeMode;
 use e2e::editor::EditorPage;

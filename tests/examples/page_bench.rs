@@ -15,7 +15,7 @@
 //! worker's precache and one sample (the WebGPU module, which only a visit with a hardware
 //! adapter fetches, is given apart).
 //!
-//! `cargo run -p e2e --example page_bench [ROUNDS]` after `trunk build` (the README's test
+//! `cargo run -p e2e --example page_bench [ROUNDS]` after `python3 web/build/build_app.py` (the README's test
 //! command builds both); `PT_DIST` points it at another build.
 
 use std::cell::RefCell;
@@ -136,7 +136,7 @@ async fn take_task(page: &EditorPage, task: &str) -> Task {
 
 /// Runs one more edit under the DevTools sampling profiler and prints where the page's thread
 /// spent that time, by function (self time), the top entries first. The built wasm has no
-/// function names unless `PT_KEEP_NAMES=1 trunk build` kept them (web/build/strip-wasm-names.py).
+/// function names unless `PT_KEEP_NAMES=1 python3 web/build/build_app.py` kept them.
 async fn profile_one_edit(page: &EditorPage) {
     let client = page.client();
     devtools(client, "Profiler.enable", json!({})).await;

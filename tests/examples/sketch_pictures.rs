@@ -1,6 +1,6 @@
 //! Pictures of five sketch edits in the page, each the pad (the panel's faint guide and the
 //! drawing over it) beside the pattern drawn after it: `cargo run -p e2e --example
-//! sketch_pictures -- [DIR]` after `trunk build --release`; DIR is `model/docs/sketch_edits` by
+//! sketch_pictures -- [DIR]` after `python3 web/build/build_app.py`; DIR is `model/docs/sketch_edits` by
 //! default. It prints what each edit did to the panel's size on the sheet.
 
 use e2e::ComputeMode;

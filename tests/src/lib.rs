@@ -36,14 +36,14 @@ pub fn checkout_dir() -> PathBuf {
         .join("..")
 }
 
-/// The folder holding the app that `trunk build` produced (`PT_DIST` overrides it).
+/// The folder holding the app that `web/build/build_app.py` built (`PT_DIST` overrides it).
 pub fn dist_dir() -> PathBuf {
     let dist = std::env::var_os("PT_DIST")
         .map(PathBuf::from)
         .unwrap_or_else(|| checkout_dir().join("dist"));
     assert!(
         dist.join("index.html").is_file(),
-        "no built app in {}: run `trunk build` first (the README's test command does)",
+        "no built app in {}: run `python3 web/build/build_app.py` first (the README's test command does)",
         dist.display()
     );
     dist

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Part of Trunk's post-build hook (post-build.sh): writes the list of the built files to precache
-# and a content version (of every built file) into sw.js.
+# The app build's last step (build_app.py): writes the list of the built files to precache and a
+# content version (of every built file) into sw.js. Usage: write-service-worker.sh BUILT_APP_DIR
 set -euo pipefail
-cd "${TRUNK_STAGING_DIR:?must run as a Trunk hook}"
+cd "${1:?usage: write-service-worker.sh BUILT_APP_DIR}"
 mapfile -t files < <(find . -type f ! -name sw.js -printf '%P\n' | LC_ALL=C sort)
 version=$(sha256sum "${files[@]}" | sha256sum | cut -c1-16)
 # The samples are cached when first opened, not on the first visit (they are 2 MB in all), and so

@@ -1,5 +1,5 @@
 //! The PersonalTailor browser app (linked by its two wasm modules, `web_cpu` and `web_gpu`, which
-//! Trunk builds): mounts the app shell and the editor and registers the service
+//! web/build/build_app.py builds): mounts the app shell and the editor and registers the service
 //! worker; in the network worker, the same module runs the network.
 
 mod adapter_info;

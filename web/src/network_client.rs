@@ -20,7 +20,7 @@ use crate::worker_protocol::{ComputeStatus, FromWorker, ToWorker, envelope, open
 /// The worker's bootstrap script, served beside the page.
 const WORKER_SCRIPT: &str = "./network-worker.js";
 
-/// The WebGPU module's file stem (the `web_gpu` crate, built by Trunk beside the page's module).
+/// The WebGPU module's file stem (the `web_gpu` crate, built beside the page's module).
 const WEBGPU_MODULE: &str = "web_gpu";
 
 /// A reply of the worker with the bytes it carried.
@@ -236,7 +236,7 @@ pub async fn next_reply(replies: &mut UnboundedReceiver<Reply>) -> Option<Reply>
     std::future::poll_fn(|context| Pin::new(&mut *replies).poll_next(context)).await
 }
 
-/// The URLs of this page's own wasm-bindgen module and wasm, from the preload links Trunk writes
+/// The URLs of this page's own wasm-bindgen module and wasm, from the preload links the build writes
 /// into `index.html`.
 fn own_module_urls() -> Result<ModuleUrls, String> {
     let document = web_sys::window()
@@ -259,7 +259,7 @@ fn own_module_urls() -> Result<ModuleUrls, String> {
 }
 
 /// The WebGPU module's URLs: `web_gpu.js` and `web_gpu_bg.wasm` beside the page's own module
-/// (Trunk builds the `web_gpu` crate as a worker, whose files keep their names).
+/// (web/build/build_app.py keeps their names; the page's own are named after their content).
 fn webgpu_module_urls(page_module: &ModuleUrls) -> ModuleUrls {
     let folder = page_module
         .js
