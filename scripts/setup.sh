@@ -112,7 +112,8 @@ build_app_modules() {
 # link, a download). Measured cold, that gain was small: the builds keep both cores busy anyway. Cargo locks its target folder per profile: the `wasm` profile's builds and the
 # native test build do not wait for each other.
 #   beside NAME COMMAND...  runs COMMAND in the background, its output kept in a log;
-#   joined NAME             waits for it, prints its headings, or its log and stops if it failed.
+#   joined NAME [shown]     waits for it, prints its headings (its whole log when `shown`), or
+#                           its log and stops if it failed.
 beside_logs="$(mktemp -d)"
 # On the way out: whatever still runs beside (after a failure) stops, and the logs go.
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$beside_logs"' EXIT
@@ -129,7 +130,11 @@ joined() {
     say "$name failed (its output is above)"
     exit 1
   fi
-  grep -a '==>' "$beside_logs/$name.log" || true
+  if [ "${2:-}" = shown ]; then
+    cat "$beside_logs/$name.log"
+  else
+    grep -a '==>' "$beside_logs/$name.log" || true
+  fi
 }
 
 ensure_wasm_target
