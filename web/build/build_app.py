@@ -34,24 +34,25 @@ TARGET = "wasm32-unknown-unknown"
 PROFILE = "wasm"
 
 
-def run(command):
-    """Runs `command`, stopping the build with its exit code if it fails."""
+def run(command, capture=False):
+    """Runs `command`, stopping the build if it fails; returns its output when `capture`."""
     try:
-        subprocess.run(command, check=True, cwd=REPO)
+        done = subprocess.run(command, check=True, cwd=REPO, capture_output=capture, text=capture)
     except FileNotFoundError:
         sys.exit(f"build_app: `{command[0]}` is not installed (scripts/serve installs it)")
     except subprocess.CalledProcessError as failed:
-        sys.exit(f"build_app: `{' '.join(command)}` failed (exit code {failed.returncode})")
+        hint = ""
+        if command[0] == "wasm-bindgen":
+            hint = ": it must be Cargo.lock's version of wasm-bindgen (scripts/serve installs it)"
+        sys.exit(f"build_app: `{' '.join(command)}` failed (exit code {failed.returncode}){hint}")
+    return done.stdout
 
 
 def compile_module(crate):
     """Step 1: the crate's wasm, compiled by cargo; returns its path."""
     run(["cargo", "build", "--lib", "--target", TARGET, "--profile", PROFILE, "-p", crate])
-    metadata = subprocess.run(
-        ["cargo", "metadata", "--format-version", "1", "--no-deps"],
-        check=True, cwd=REPO, capture_output=True, text=True,
-    )
-    target_dir = pathlib.Path(json.loads(metadata.stdout)["target_directory"])
+    metadata = run(["cargo", "metadata", "--format-version", "1", "--no-deps"], capture=True)
+    target_dir = pathlib.Path(json.loads(metadata)["target_directory"])
     return target_dir / TARGET / PROFILE / f"{crate}.wasm"
 
 
@@ -75,7 +76,7 @@ def bind_module(wasm, out_name, stage):
 
 
 def copy_assets(stage):
-    """Step 3: `public/` as it is, and the stylesheet under its content's name; returns the latter."""
+    """Step 3: `public/` as it is, and the stylesheet under a content-hashed name (returned)."""
     shutil.copytree(REPO / "public", stage, dirs_exist_ok=True)
     css = (WEB / "style.css").read_bytes()
     style = stage / f"style-{content_hash(css)}.css"
