@@ -48,8 +48,9 @@ SHIM
 # wasm-bindgen-cli, which turns the app's modules into the page's (web/build/build_app.py) and runs
 # the web crate's wasm tests: at the version of Cargo.lock's wasm-bindgen, which it must equal.
 # Without its TLS stack (aws-lc, minutes of C): its test runner talks plain HTTP to ChromeDriver.
-# At opt-level 1 rather than its release profile's 3, to compile in less time; it still binds the
-# app's modules in seconds (the saving was not measured apart from the other builds).
+# At opt-level 1 rather than its release profile's 3, to compile in less time: 188 s alone on 2
+# cores, and it binds the app's two modules in 6.5 s. At opt-level 0 it compiled in 87 s but took
+# 24 s to bind them, which every build of the app would pay.
 ensure_wasm_bindgen() {
   local wanted
   wanted=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/[^0-9.]/, ""); print; exit }' "$repo_root/Cargo.lock")
