@@ -98,14 +98,11 @@ ensure_ezdxf() {
   export PATH="$venv/bin:$PATH"
 }
 
-# The app's two wasm modules, compiled as web/build/build_app.py compiles them (the `wasm`
-# profile, one crate at a time), so that it then finds them built.
+# The app's two wasm modules, compiled by the app's build itself (its first step), so that
+# building the app afterwards finds them built.
 build_app_modules() {
-  local crate
-  for crate in web_cpu web_gpu; do
-    say "compiling the app's module $crate for wasm32"
-    cargo build --lib --target wasm32-unknown-unknown --profile wasm -p "$crate"
-  done
+  say "compiling the app's modules for wasm32"
+  python3 "$repo_root/web/build/build_app.py" --compile-only
 }
 
 # On a cold machine, installing the tools, compiling the app and compiling the native crates run

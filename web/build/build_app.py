@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Builds the browser app into `dist/`: the folder that `scripts/serve` serves and the end-to-end
 tests load. Usage: `python3 web/build/build_app.py [--dist DIR]`; `PT_KEEP_NAMES=1` keeps the wasm's
-function names (for profiling).
+function names (for profiling); `--compile-only` stops after step 1 (scripts/setup.sh compiles the
+modules so, beside its other builds).
 
 The steps, each a function below:
 1. cargo compiles the app's two wasm modules, `web_cpu` (the page's) and `web_gpu` (the WebGPU
-   one), one at a time in the `wasm` profile, as `scripts/setup.sh` compiles them ahead.
+   one), one at a time in the `wasm` profile.
 2. wasm-bindgen turns each into an ES module and its wasm, without the wasm's `name` section
    (function names: 6.6 MB raw, 1.2 MB gzipped of burn's). The page's files are named after their
    content (`web_cpu-<hash>.js`, `web_cpu-<hash>_bg.wasm`), so that a browser never keeps an old
@@ -48,12 +49,15 @@ def run(command, capture=False):
     return done.stdout
 
 
-def compile_module(crate):
-    """Step 1: the crate's wasm, compiled by cargo; returns its path."""
-    run(["cargo", "build", "--lib", "--target", TARGET, "--profile", PROFILE, "-p", crate])
+def compile_modules():
+    """Step 1: the wasm of `web_cpu` and of `web_gpu`, compiled by cargo one at a time (in one build,
+    cargo would give each the other's features); returns their paths."""
     metadata = run(["cargo", "metadata", "--format-version", "1", "--no-deps"], capture=True)
-    target_dir = pathlib.Path(json.loads(metadata)["target_directory"])
-    return target_dir / TARGET / PROFILE / f"{crate}.wasm"
+    built = pathlib.Path(json.loads(metadata)["target_directory"]) / TARGET / PROFILE
+    for crate in ("web_cpu", "web_gpu"):
+        print(f"build_app: compiling the app's module {crate} for wasm32", flush=True)
+        run(["cargo", "build", "--lib", "--target", TARGET, "--profile", PROFILE, "-p", crate])
+    return built / "web_cpu.wasm", built / "web_gpu.wasm"
 
 
 def content_hash(data):
@@ -115,8 +119,7 @@ def write_index(stage, tags):
 
 def build(dist):
     """Every step, in a staging folder that then replaces `dist`."""
-    cpu_wasm = compile_module("web_cpu")
-    gpu_wasm = compile_module("web_gpu")
+    cpu_wasm, gpu_wasm = compile_modules()
     stage = dist.with_name(dist.name + ".staging")
     shutil.rmtree(stage, ignore_errors=True)
     stage.mkdir(parents=True)
@@ -142,7 +145,13 @@ def main():
     parser = argparse.ArgumentParser(description="Builds the browser app into a folder.")
     parser.add_argument("--dist", type=pathlib.Path, default=REPO / "dist",
                         help="the folder to build into (default: dist/ in the checkout)")
-    build(parser.parse_args().dist.resolve())
+    parser.add_argument("--compile-only", action="store_true",
+                        help="compile the two wasm modules, and build nothing else")
+    args = parser.parse_args()
+    if args.compile_only:
+        compile_modules()
+    else:
+        build(args.dist.resolve())
 
 
 main()
