@@ -77,9 +77,9 @@ pub async fn sleep_ms(ms: i32) {
     let _ = JsFuture::from(promise).await;
 }
 
-/// Waits until the browser has drawn the page as it stands: the next animation frame, and
-/// then the task after it, by which time style, layout and paint of that frame are done.
-pub async fn after_paint() {
+/// The next animation frame, asked for at the call (not when first awaited): resolves as the
+/// frame begins, before its style, layout and paint.
+pub fn next_frame() -> JsFuture {
     let promise = Promise::new(&mut |resolve, _| {
         let frame =
             web_sys::window().and_then(|window| window.request_animation_frame(&resolve).ok());
@@ -87,7 +87,13 @@ pub async fn after_paint() {
             let _ = resolve.call0(&JsValue::NULL);
         }
     });
-    let _ = JsFuture::from(promise).await;
+    JsFuture::from(promise)
+}
+
+/// Waits until the browser has drawn the frame `frame` (from [`next_frame`]) begins: the task
+/// after it, by which time style, layout and paint of that frame are done.
+pub async fn after_paint(frame: JsFuture) {
+    let _ = frame.await;
     yield_to_browser().await;
 }
 

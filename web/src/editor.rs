@@ -9,7 +9,7 @@ use pattern::export::png::DEFAULT_DPI;
 use pattern::export::seam::DEFAULT_SEAM_ALLOWANCE_CM;
 use scan_import::FrameChoice;
 
-use crate::browser::{after_paint, yield_to_browser};
+use crate::browser::{after_paint, next_frame, yield_to_browser};
 use crate::editor_state::EditorState;
 use crate::export_buttons::{ExportButtons, ExportSettings};
 use crate::frame_controls::FrameControls;
@@ -303,10 +303,15 @@ pub fn Editor() -> impl IntoView {
                 .unwrap_or_default()
         })
     });
-    let notes = move || {
+    // A memo, so that an edit (the same scan) does not build the list again.
+    let scan_notes = Memo::new(move |_| {
         state
             .with(|s| s.scan().map(|s| s.notes.clone()))
             .unwrap_or_default()
+    });
+    let notes = move || {
+        scan_notes
+            .get()
             .into_iter()
             .map(|note| view! { <li>{note}</li> })
             .collect_view()
@@ -340,9 +345,13 @@ pub fn Editor() -> impl IntoView {
 /// Times the drawing of a new pattern: the page's own work (its reactive updates and DOM
 /// changes, which run before the next task) and then the browser's (style, layout, paint).
 async fn draw_laps(watch: &Stopwatch) {
+    // The frame is asked for before the page yields: when the browser draws a frame between
+    // this task and the next (the new pattern in it), a frame asked for only then is the one
+    // after, and the clock ran on for a frame with the pattern already on screen.
+    let frame = next_frame();
     yield_to_browser().await;
     watch.lap("render");
-    after_paint().await;
+    after_paint(frame).await;
     watch.lap("paint");
 }
 
