@@ -90,8 +90,8 @@ pub fn next_frame() -> JsFuture {
     JsFuture::from(promise)
 }
 
-/// Waits until the browser has drawn the frame `frame` (from [`next_frame`]) begins: the task
-/// after it, by which time style, layout and paint of that frame are done.
+/// Waits until the browser has drawn the animation frame that `frame` (from [`next_frame`])
+/// waits for: the task after it, by which time style, layout and paint of that frame are done.
 pub async fn after_paint(frame: JsFuture) {
     let _ = frame.await;
     yield_to_browser().await;
