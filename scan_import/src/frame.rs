@@ -11,6 +11,7 @@ use crate::bounds::Bounds;
 use crate::error::ImportError;
 use crate::facing::facing_turn;
 use crate::mesh::ScanMesh;
+use crate::rims::rim_run;
 use crate::spread::Spread;
 use crate::unit::{Extent, Unit, human_unit};
 
@@ -244,10 +245,20 @@ const ROUND_RATIO: f64 = 1.69;
 const HORIZONTAL_COS: f64 = 0.25;
 const TILTED_COS: f64 = 0.4;
 
+/// The rims must run this share or less along one of Y and Z of what they run along the other
+/// to say which is up: 0.5 let the long open fronts of two coats turned a quarter (their rims
+/// run down the front) read as Z up among the validation garments (`tailor frames`), 0.35 none.
+const RIM_RATIO: f64 = 0.35;
+
+/// Rims shorter in all than the garment's smaller extent along Y and Z (a few stray holes of a
+/// scan) say nothing.
+const RIM_SHARE_OF_HEIGHT: f64 = 1.0;
+
 /// The up axis of `mesh` (file axes), +Y or +Z, and why: a garment's thinnest spread (its
 /// depth, front to back) is horizontal, so the up axis is the one it lies across; where that
-/// does not decide, +Z for a box much longer along Z than along Y (Blender's and 3D scanners'
-/// convention) and +Y (glTF's) otherwise.
+/// does not decide, the one its open rims (waist, hems, which hang level) run across; failing
+/// both, +Z for a box much longer along Z than along Y (Blender's and 3D scanners' convention)
+/// and +Y (glTF's) otherwise.
 fn assumed_up(mesh: &ScanMesh, size: [f32; 3]) -> (Direction, &'static str) {
     if let Some(spread) = Spread::of(mesh) {
         let [(longest, _), (middle, _), (thinnest, depth)] = spread.principal_axes();
@@ -265,6 +276,23 @@ fn assumed_up(mesh: &ScanMesh, size: [f32; 3]) -> (Direction, &'static str) {
                     "its thinnest spread, its depth, lies across Y",
                 );
             }
+        }
+    }
+    if let Some(run) = rim_run(mesh)
+        && run.length >= RIM_SHARE_OF_HEIGHT * f64::from(size[1].min(size[2]))
+    {
+        let (on_y, on_z) = (run.along.y, run.along.z);
+        if on_y <= RIM_RATIO * on_z {
+            return (
+                Direction::PlusY,
+                "its open rims (waist, hems) run level across Y",
+            );
+        }
+        if on_z <= RIM_RATIO * on_y {
+            return (
+                Direction::PlusZ,
+                "its open rims (waist, hems) run level across Z",
+            );
         }
     }
     let [x, y, z] = size;

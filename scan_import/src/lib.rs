@@ -19,6 +19,7 @@ mod garment_check;
 mod limits;
 mod mesh;
 mod read;
+mod rims;
 mod sample;
 mod scene;
 mod spread;

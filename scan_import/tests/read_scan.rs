@@ -200,6 +200,36 @@ fn one_garment_in_five_units_and_seven_orientations_reads_back_the_same() {
 }
 
 #[test]
+fn every_sample_is_read_with_its_up_axis_given_y_up_or_z_up() {
+    let z_up = quaternion(Vec3::X, 90.0);
+    let mut decided = 0;
+    for (name, bytes) in samples() {
+        for (rotation, up) in [(Quat::IDENTITY, "Y up"), (z_up, "Z up")] {
+            let file = edited(&bytes, |j| {
+                j["nodes"][0]["rotation"] = json!(rotation.to_array());
+            });
+            let mesh = read_scan(&file).unwrap_or_else(|e| panic!("{name}, {up}: {e}"));
+            // A file whose shape and rims do not decide is read as glTF's standard has it (Y up).
+            if up == "Z up" {
+                if mesh.notes[1].contains("glTF's standard") {
+                    continue;
+                }
+                decided += 1;
+            }
+            let description = mesh.frame.describe();
+            assert!(
+                description.starts_with(&format!("read as metres, {up}")),
+                "{name}, {up}: {description}; {:?}",
+                mesh.notes
+            );
+        }
+    }
+    // Every Z-up sample but the sleeveless tee (its armholes run up as far as its hem runs
+    // across) is decided by its shape or its rims; the wide eight-panel skirt by its rims.
+    assert!(decided >= 18, "{decided}");
+}
+
+#[test]
 fn the_users_choice_replaces_every_assumption() {
     let bytes = sample("tee");
     let canonical = read_scan(&bytes).unwrap();
