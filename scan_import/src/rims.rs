@@ -13,6 +13,10 @@ use crate::mesh::ScanMesh;
 /// Vertices closer than this share of the box's diagonal are one.
 const WELD_SHARE: f64 = 1e-5;
 
+/// A rim counts when it is at least this share of the box's longest side long: a waist, a hem,
+/// a neckline or a leg opening, not a hole the scanner left or a sleeve's cuff.
+const MIN_RIM_SHARE: f64 = 0.3;
+
 /// How far a mesh's rims run along each axis: the sum over its rim edges of the absolute value
 /// of each coordinate of the edge (file units), and their total length.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,8 +27,8 @@ pub struct RimRun {
     pub length: f64,
 }
 
-/// How far the rims of `mesh` run along each axis, or `None` when it has none (a closed
-/// surface) or no vertices.
+/// How far the rims of `mesh` that go round the body run along each axis, or `None` when it
+/// has none (a closed surface, small holes only) or no vertices.
 pub fn rim_run(mesh: &ScanMesh) -> Option<RimRun> {
     let bounds = mesh.bounds()?;
     let diagonal = bounds
@@ -58,19 +62,54 @@ pub fn rim_run(mesh: &ScanMesh) -> Option<RimRun> {
             }
         }
     }
+    // Rims are the connected groups of rim edges; only those long enough to go round the body
+    // count (a scanner's holes and a cuff do not).
+    let rim_edges: Vec<(u32, [u32; 2])> = uses
+        .into_iter()
+        .filter(|(_, (count, _))| *count == 1)
+        .map(|((wa, _), (_, ends))| (wa, ends))
+        .collect();
+    let mut parent: Vec<u32> = (0..ids.len() as u32).collect();
+    for &(_, [a, b]) in &rim_edges {
+        let (ra, rb) = (
+            root(&mut parent, welded[a as usize]),
+            root(&mut parent, welded[b as usize]),
+        );
+        parent[ra as usize] = rb;
+    }
     let position = |i: u32| DVec3::from_array(mesh.positions[i as usize].map(f64::from));
+    let mut rims: HashMap<u32, RimRun> = HashMap::new();
+    for &(wa, [a, b]) in &rim_edges {
+        let d = position(b) - position(a);
+        let rim = rims.entry(root(&mut parent, wa)).or_insert(RimRun {
+            along: DVec3::ZERO,
+            length: 0.0,
+        });
+        rim.along += d.abs();
+        rim.length += d.length();
+    }
+    let largest = f64::from(bounds.longest_side());
     let mut run = RimRun {
         along: DVec3::ZERO,
         length: 0.0,
     };
-    for (count, [a, b]) in uses.values() {
-        if *count == 1 {
-            let d = position(*b) - position(*a);
-            run.along += d.abs();
-            run.length += d.length();
-        }
+    for rim in rims
+        .values()
+        .filter(|r| r.length >= MIN_RIM_SHARE * largest)
+    {
+        run.along += rim.along;
+        run.length += rim.length;
     }
     (run.length > 0.0).then_some(run)
+}
+
+/// The root of `i`'s group, halving the path to it on the way.
+fn root(parent: &mut [u32], mut i: u32) -> u32 {
+    while parent[i as usize] != i {
+        parent[i as usize] = parent[parent[i as usize] as usize];
+        i = parent[i as usize];
+    }
+    i
 }
 
 #[cfg(test)]
@@ -131,6 +170,19 @@ mod tests {
         // The cut's two sides, 60 cm each, run along the axis.
         let run = rim_run(&mesh).unwrap();
         assert!((run.along.y - 120.0).abs() < 1e-2, "{run:?}");
+    }
+
+    #[test]
+    fn short_rims_are_holes_not_openings() {
+        // A 60 cm tube with rims 2π·30 cm round counts them; one 20 times thinner does not.
+        let thin = tube(1, 6, 24);
+        let mut thin_mesh = thin.clone();
+        for p in &mut thin_mesh.positions {
+            p[0] /= 20.0;
+            p[2] /= 20.0;
+        }
+        assert!(rim_run(&thin).is_some());
+        assert_eq!(rim_run(&thin_mesh), None);
     }
 
     #[test]
