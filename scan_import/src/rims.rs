@@ -27,6 +27,14 @@ pub struct RimRun {
     pub length: f64,
 }
 
+impl RimRun {
+    /// No rim at all.
+    const NONE: RimRun = RimRun {
+        along: DVec3::ZERO,
+        length: 0.0,
+    };
+}
+
 /// How far the rims of `mesh` that go round the body run along each axis, or `None` when it
 /// has none (a closed surface, small holes only) or no vertices.
 pub fn rim_run(mesh: &ScanMesh) -> Option<RimRun> {
@@ -49,7 +57,7 @@ pub fn rim_run(mesh: &ScanMesh) -> Option<RimRun> {
             *ids.entry(key).or_insert(next)
         })
         .collect();
-    // How many triangles use each edge, by its welded ends (and one of its own edges).
+    // How many triangles use each edge, by its welded ends (and the edge's own two vertices).
     let mut uses: HashMap<(u32, u32), (u32, [u32; 2])> = HashMap::new();
     for t in &mesh.triangles {
         for k in 0..3 {
@@ -64,35 +72,26 @@ pub fn rim_run(mesh: &ScanMesh) -> Option<RimRun> {
     }
     // Rims are the connected groups of rim edges; only those long enough to go round the body
     // count (a scanner's holes and a cuff do not).
-    let rim_edges: Vec<(u32, [u32; 2])> = uses
+    let rim_edges: Vec<((u32, u32), [u32; 2])> = uses
         .into_iter()
         .filter(|(_, (count, _))| *count == 1)
-        .map(|((wa, _), (_, ends))| (wa, ends))
+        .map(|(welded_ends, (_, ends))| (welded_ends, ends))
         .collect();
     let mut parent: Vec<u32> = (0..ids.len() as u32).collect();
-    for &(_, [a, b]) in &rim_edges {
-        let (ra, rb) = (
-            root(&mut parent, welded[a as usize]),
-            root(&mut parent, welded[b as usize]),
-        );
+    for &((wa, wb), _) in &rim_edges {
+        let (ra, rb) = (root(&mut parent, wa), root(&mut parent, wb));
         parent[ra as usize] = rb;
     }
     let position = |i: u32| DVec3::from_array(mesh.positions[i as usize].map(f64::from));
     let mut rims: HashMap<u32, RimRun> = HashMap::new();
-    for &(wa, [a, b]) in &rim_edges {
+    for &((wa, _), [a, b]) in &rim_edges {
         let d = position(b) - position(a);
-        let rim = rims.entry(root(&mut parent, wa)).or_insert(RimRun {
-            along: DVec3::ZERO,
-            length: 0.0,
-        });
+        let rim = rims.entry(root(&mut parent, wa)).or_insert(RimRun::NONE);
         rim.along += d.abs();
         rim.length += d.length();
     }
     let largest = f64::from(bounds.longest_side());
-    let mut run = RimRun {
-        along: DVec3::ZERO,
-        length: 0.0,
-    };
+    let mut run = RimRun::NONE;
     for rim in rims
         .values()
         .filter(|r| r.length >= MIN_RIM_SHARE * largest)
