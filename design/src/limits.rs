@@ -173,8 +173,8 @@ pub const MAX_RESHAPES: usize = 64;
 /// The longest change of length a reshape may ask for, in cm either way.
 pub const MAX_RESHAPE_CM: f64 = 200.0;
 
-/// The range of hem factors a reshape may ask for.
-pub const HEM_FACTORS: std::ops::RangeInclusive<f64> = 0.2..=5.0;
+/// The range of hem factors a reshape may ask for: those the panels can be given.
+pub use pattern::reshape::HEM_FACTORS;
 
 fn check_reshapes(reshapes: &[Reshape]) -> Result<(), String> {
     if reshapes.len() > MAX_RESHAPES {
@@ -186,6 +186,9 @@ fn check_reshapes(reshapes: &[Reshape]) -> Result<(), String> {
     reshapes.iter().try_for_each(|r| match r.change {
         Change::LengthBy(cm) if !cm.is_finite() || cm.abs() > MAX_RESHAPE_CM => Err(format!(
             "a length change of {cm} cm, at most {MAX_RESHAPE_CM} either way"
+        )),
+        Change::HemWiderBy(cm) if !cm.is_finite() || cm.abs() > MAX_RESHAPE_CM => Err(format!(
+            "a hem change of {cm} cm, at most {MAX_RESHAPE_CM} either way"
         )),
         Change::HemBy(f) if !HEM_FACTORS.contains(&f) => Err(format!(
             "a hem {f} times as wide, between {} and {}",

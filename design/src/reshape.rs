@@ -79,6 +79,9 @@ pub enum Change {
     LengthTo(Landmark),
     /// The hem this many times as wide (above 1 wider, flared; below 1 narrower, fitted).
     HemBy(f64),
+    /// The hem this many cm wider (narrower when negative) round each opening: the skirt's
+    /// or the bodice's hem round the body, each sleeve's cuff, each leg's hem.
+    HemWiderBy(f64),
     /// The hem as wide as the panel where its kept top ends: straight sides.
     StraightHem,
 }
@@ -105,6 +108,8 @@ impl Reshape {
                 format!("hem {:.0}% wider", (factor - 1.0) * 100.0)
             }
             Change::HemBy(factor) => format!("hem {:.0}% narrower", (1.0 - factor) * 100.0),
+            Change::HemWiderBy(cm) if cm >= 0.0 => format!("hem {} cm wider", round(cm)),
+            Change::HemWiderBy(cm) => format!("hem {} cm narrower", round(-cm)),
             Change::StraightHem => "straight sides".to_string(),
         };
         format!("{part}: {change}")
@@ -378,8 +383,12 @@ fn reshape_of(tokens: &[(Token, Range<usize>)]) -> Result<Reshape, String> {
         Token::Cropped if part == Some(ReshapedPart::Legs) => Change::LengthTo(Landmark::MidCalf),
         Token::Cropped => Change::LengthBy(-number.unwrap_or(CROPPED_CM)),
         Token::Landmark(l) => Change::LengthTo(l),
-        Token::Hem(factor) if slightly => Change::HemBy(1.0 + (factor - 1.0) / 2.0),
-        Token::Hem(factor) => Change::HemBy(factor),
+        // With a number, a width word says by how much round the opening, not its factor.
+        Token::Hem(factor) => match number {
+            Some(cm) => Change::HemWiderBy(if factor >= 1.0 { cm } else { -cm }),
+            None if slightly => Change::HemBy(1.0 + (factor - 1.0) / 2.0),
+            None => Change::HemBy(factor),
+        },
         Token::Straight => Change::StraightHem,
         _ => unreachable!("is_change covers the change words"),
     };
@@ -447,6 +456,23 @@ mod tests {
             Change::LengthBy(-CROPPED_CM)
         );
         assert_eq!(read("straight legs")[0].change, Change::StraightHem);
+    }
+
+    #[test]
+    fn a_width_word_with_a_number_widens_the_hem_by_that_much() {
+        let skirt = read("skirt hem 20 cm wider");
+        assert_eq!(skirt[0].part, Some(ReshapedPart::Skirt));
+        assert_eq!(skirt[0].change, Change::HemWiderBy(20.0));
+        assert_eq!(
+            read("sleeves 2 in narrower")[0].change,
+            Change::HemWiderBy(-5.08)
+        );
+        assert_eq!(read("legs 4cm looser")[0].change, Change::HemWiderBy(4.0));
+        let r = read_reshapes("top 6 cm wider");
+        assert_eq!(
+            r.understood[0].1, "bodice: hem 6 cm wider",
+            "the preview says the cm, not a factor"
+        );
     }
 
     #[test]

@@ -15,6 +15,9 @@ use crate::stitch::StitchSide;
 /// The share of a panel's length, from its top, that an edit leaves as it is.
 pub const KEPT_TOP_SHARE: f64 = 1.0 / 3.0;
 
+/// The hem factors [`scale_hem`] can make.
+pub const HEM_FACTORS: std::ops::RangeInclusive<f64> = 0.2..=5.0;
+
 /// Points within this many cm of the hem's level count as the hem when its width is measured.
 const HEM_BAND_CM: f64 = 1.0;
 
@@ -84,7 +87,7 @@ pub fn lengthen(panel: &mut Panel, along: Vec2, cm: f64) -> Result<(), ReshapeEr
 /// Scales the width of `panel`'s hem by `factor` about the panel's middle, the change spread
 /// linearly from the kept top down to the hem (`along` as for [`lengthen`]).
 pub fn scale_hem(panel: &mut Panel, along: Vec2, factor: f64) -> Result<(), ReshapeError> {
-    if !(0.2..=5.0).contains(&factor) {
+    if !HEM_FACTORS.contains(&factor) {
         return Err(ReshapeError(format!(
             "a hem {factor:.2} times as wide is out of reach"
         )));
@@ -119,6 +122,30 @@ pub fn hem_width(panel: &Panel, along: Vec2) -> f64 {
         .collect();
     at_hem.iter().copied().fold(f64::NEG_INFINITY, f64::max)
         - at_hem.iter().copied().fold(f64::INFINITY, f64::min)
+}
+
+/// The length (cm) of `panel`'s hem, along its edges: the edges whose ends both lie within 1 cm
+/// of the hem's level or, where none does (a slanted or pointed hem), the one edge whose middle
+/// lies furthest along `along`.
+pub fn hem_length(panel: &Panel, along: Vec2) -> f64 {
+    let span = Span::of(panel, along);
+    let at = |v: usize| panel.vertices[v].to_vec2().dot(along);
+    let level: Vec<usize> = (0..panel.edges.len())
+        .filter(|&e| {
+            let [a, b] = panel.edges[e].endpoints;
+            at(a).min(at(b)) >= span.hem - HEM_BAND_CM
+        })
+        .collect();
+    if !level.is_empty() {
+        return level.iter().map(|&e| panel.edge_length(e)).sum();
+    }
+    let middle = |e: usize| {
+        let [a, b] = panel.edges[e].endpoints;
+        at(a) + at(b)
+    };
+    (0..panel.edges.len())
+        .max_by(|&x, &y| middle(x).total_cmp(&middle(y)))
+        .map_or(0.0, |e| panel.edge_length(e))
 }
 
 /// The width of `panel`'s outline across `along` at the level where its kept top ends: the hem
@@ -273,6 +300,21 @@ mod tests {
             "the waist stays"
         );
         assert!((hem_width(&p, down) - 40.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_hem_is_as_long_as_its_level_edges_or_a_slanted_hem_as_its_lowest_edge() {
+        let level = skirt_panel();
+        let down = Vec2::new(0.0, -1.0);
+        assert!((hem_length(&level, down) - 40.0).abs() < 1e-9);
+        // One hem corner 5 cm higher: no edge has both ends within 1 cm of the hem's level.
+        let mut slanted = skirt_panel();
+        slanted.vertices[1].y = -25.0;
+        assert!((hem_length(&slanted, down) - 40.0f64.hypot(5.0)).abs() < 1e-9);
+        assert!(
+            hem_width(&slanted, down) < 1e-9,
+            "the corners' rule sees no width"
+        );
     }
 
     #[test]

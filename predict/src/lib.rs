@@ -21,7 +21,7 @@ pub use pattern_predictor::{
     PatternPredictor, PredictError, PredictedPattern, RecognizedScan, prediction_to_pattern,
     prediction_to_untrued_pattern,
 };
-pub use reshaping::{apply_reshapes, panel_length, reshaped_part_of};
+pub use reshaping::{apply_reshapes, hem_round, panel_length, reshaped_part_of};
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
 pub use sketching::{apply_sketches, drawn_sketch};
 pub use stage::{Stage, no_pause};

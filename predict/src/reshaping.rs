@@ -11,10 +11,10 @@ use kurbo::{Point, Vec2};
 use pattern::body_landmarks::{
     ANKLE_Y, FLOOR_Y, KNEE_Y, MID_CALF_Y, MID_THIGH_Y, SHOULDER_SEAM_Y, WAIST_TOP_Y,
 };
-use pattern::classes::mirror_slot_pairs;
+use pattern::classes::{CLASS_SLOTS, mirror_slot_pairs};
 use pattern::reshape::{
-    Span, away_from_sewn_edges, hem_width, lengthen, longest_direction, panel_direction, scale_hem,
-    width_below_top,
+    HEM_FACTORS, Span, away_from_sewn_edges, hem_length, hem_width, lengthen, longest_direction,
+    panel_direction, scale_hem, width_below_top,
 };
 use pattern::{Panel, Pattern, true_seams};
 
@@ -82,6 +82,10 @@ fn reshape(predicted: &mut PredictedPattern, r: &Reshape) -> Result<String, Stri
         return Err(format!("the garment has no {}", part.name()));
     }
     let offset = body_offset(predicted);
+    let widened = match r.change {
+        Change::HemWiderBy(cm) => Some(widening_factor(predicted, part, cm)?),
+        _ => None,
+    };
     let before = predicted.pattern.clone();
     let mut measured = Vec::new();
     for name in &names {
@@ -106,6 +110,11 @@ fn reshape(predicted: &mut PredictedPattern, r: &Reshape) -> Result<String, Stri
             Change::HemBy(factor) => {
                 scale_hem(panel, along, factor).map(|_| format!("hem ×{factor:.2}"))
             }
+            Change::HemWiderBy(cm) => {
+                let factor = widened.expect("the factor of a hem widened by cm");
+                scale_hem(panel, along, factor)
+                    .map(|_| format!("hem ×{factor:.2} ({cm:+.1} cm round)"))
+            }
             Change::StraightHem => {
                 let factor = width_below_top(panel, along) / hem_width(panel, along);
                 scale_hem(panel, along, factor).map(|_| format!("hem ×{factor:.2}"))
@@ -124,6 +133,104 @@ fn reshape(predicted: &mut PredictedPattern, r: &Reshape) -> Result<String, Stri
         }
     }
     Ok(measured.join(", "))
+}
+
+/// The one hem factor for all of `part`'s panels that makes its hem `cm` longer round each
+/// opening ([`hem_round`]), found by the secant method: a slanted or curved hem does not grow in
+/// proportion.
+fn widening_factor(
+    predicted: &PredictedPattern,
+    part: ReshapedPart,
+    cm: f64,
+) -> Result<f64, String> {
+    let (pattern, slots) = (&predicted.pattern, &predicted.panel_slots);
+    let now = hem_round(pattern, slots, part)?;
+    let want = now + cm;
+    if want < 1.0 {
+        return Err(format!(
+            "its hem is {now:.1} cm round: it cannot be {:.1} cm narrower",
+            -cm
+        ));
+    }
+    let round_at = |factor: f64| -> Result<f64, String> {
+        let mut scaled = pattern.clone();
+        for (name, _) in slots.iter().filter(|(_, s)| part_slots(part).contains(s)) {
+            let along = length_direction(pattern, slots, name, part)
+                .ok_or_else(|| format!("{name} lies across its own length"))?;
+            let panel = scaled
+                .panels
+                .get_mut(name)
+                .expect("a predicted slot's panel");
+            scale_hem(panel, along, factor).map_err(|e| format!("{name}: {}", e.0))?;
+        }
+        hem_round(&scaled, slots, part)
+    };
+    let (mut a, mut round_a) = (1.0, now);
+    let mut b = (want / now).clamp(*HEM_FACTORS.start(), *HEM_FACTORS.end());
+    for _ in 0..8 {
+        let round_b = round_at(b)?;
+        if (round_b - want).abs() < 0.05 || (round_b - round_a).abs() < 1e-9 {
+            break;
+        }
+        let next = (b + (want - round_b) * (b - a) / (round_b - round_a))
+            .clamp(*HEM_FACTORS.start(), *HEM_FACTORS.end());
+        (a, round_a, b) = (b, round_b, next);
+    }
+    Ok(b)
+}
+
+/// How many openings the panels of `part` go round (`panel_slots` giving each panel's class
+/// slot): a skirt or a bodice goes once round the body; sleeves and legs once round each side
+/// that has panels.
+fn openings(panel_slots: &[(String, usize)], part: ReshapedPart) -> f64 {
+    if matches!(part, ReshapedPart::Skirt | ReshapedPart::Bodice) {
+        return 1.0;
+    }
+    let side_of = |slot: usize| CLASS_SLOTS[slot].1.split(' ').next();
+    let mut sides: Vec<_> = panel_slots
+        .iter()
+        .filter(|(_, slot)| part_slots(part).contains(slot))
+        .filter_map(|(_, slot)| side_of(*slot))
+        .collect();
+    sides.sort_unstable();
+    sides.dedup();
+    sides.len().max(1) as f64
+}
+
+/// How long (cm) the hem of `part` is round one of its [`openings`] (the skirt's hem round the
+/// body, one sleeve's cuff, one leg's hem): its panels' hem lengths ([`hem_length`]) added up,
+/// over the openings. `Err` says why it cannot be measured. `panel_slots` gives each panel's
+/// class slot.
+pub fn hem_round(
+    pattern: &Pattern,
+    panel_slots: &[(String, usize)],
+    part: ReshapedPart,
+) -> Result<f64, String> {
+    let mut total = 0.0;
+    let mut any = false;
+    for (name, slot) in panel_slots {
+        let Some(panel) = pattern
+            .panels
+            .get(name)
+            .filter(|_| part_slots(part).contains(slot))
+        else {
+            continue;
+        };
+        let along = length_direction(pattern, panel_slots, name, part)
+            .ok_or_else(|| format!("{name} lies across its own length"))?;
+        total += hem_length(panel, along);
+        any = true;
+    }
+    if !any {
+        return Err(format!("the garment has no {}", part.name()));
+    }
+    let round = total / openings(panel_slots, part);
+    if round < 1.0 {
+        return Err(format!(
+            "its hem is {round:.1} cm round: too narrow to measure"
+        ));
+    }
+    Ok(round)
 }
 
 /// How far (cm) the garment's body stands above the templates' body: a bodice's top against

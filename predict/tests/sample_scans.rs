@@ -396,6 +396,43 @@ fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems()
     assert!(widened.iter().all(|w| *w >= 1.15), "{widened:?}");
 }
 
+/// How long (cm) the hem of `part` of `predicted` is round one opening.
+fn hem_round(predicted: &PredictedPattern, part: design::ReshapedPart) -> f64 {
+    predict::hem_round(&predicted.pattern, &predicted.panel_slots, part).expect("a hem")
+}
+
+#[test]
+fn a_hem_said_20_cm_wider_is_20_cm_wider_round_the_body_and_legs_4_cm_wider_round_each_leg() {
+    let predictor = predictor();
+    let (dress, wider) = before_and_after(&predictor, "dress", "skirt hem 20 cm wider");
+    let skirt = design::ReshapedPart::Skirt;
+    let gained = hem_round(&wider, skirt) - hem_round(&dress, skirt);
+    assert!(
+        (gained - 20.0).abs() <= 1.0,
+        "the skirt's hem gained {gained:.1} cm"
+    );
+    let (pants, wider) = before_and_after(&predictor, "pants_straight_sides", "legs 4 cm wider");
+    let legs = design::ReshapedPart::Legs;
+    let gained = hem_round(&wider, legs) - hem_round(&pants, legs);
+    assert!(
+        (gained - 4.0).abs() <= 1.0,
+        "each leg's hem gained {gained:.1} cm"
+    );
+    // Two legs: the four leg panels' hems together gained twice as much.
+    let down = |p: &pattern::Panel| pattern::reshape::panel_direction(p, [0.0, -1.0, 0.0]).unwrap();
+    let hems = |p: &PredictedPattern| -> f64 {
+        panels_in(p, 19..=22)
+            .iter()
+            .map(|q| pattern::reshape::hem_length(q, down(q)))
+            .sum()
+    };
+    let all = hems(&wider) - hems(&pants);
+    assert!(
+        (all - 8.0).abs() <= 2.0,
+        "the legs' hems gained {all:.1} cm in all"
+    );
+}
+
 #[test]
 fn an_edit_back_to_a_decoded_prompt_recalls_the_decoder_output_and_gives_the_same_pattern() {
     let predictor = predictor();
