@@ -10,6 +10,8 @@
 //! - `text_lengths`: the same, then the lengths of its sleeves, skirt and legs said in cm against
 //!   the `text` result, as a user who knows the target's measurements would ("sleeves 12 cm
 //!   longer");
+//! - `text_measures`: the same with the bodice's length too, and the hems of the bodice,
+//!   sleeves, skirt and legs said in cm round each opening ("skirt 20 cm wider");
 //! - `sketch`: every panel the target has sketched from its own outline, jittered as people draw,
 //!   over the pad's guide at the target panel's size give or take 10%.
 //!
@@ -35,7 +37,9 @@ use pattern::metrics::centred_shape_iou;
 use pattern::sketch_fit::{silhouette_iou, silhouette_of_steps};
 use pattern::templates::UNSEEN_TYPES;
 use pattern::{Panel, Pattern};
-use predict::{PatternPredictor, PredictedPattern, no_pause, panel_length, reshaped_part_of};
+use predict::{
+    PatternPredictor, PredictedPattern, hem_round, no_pause, panel_length, reshaped_part_of,
+};
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
 use serde::Serialize;
@@ -74,14 +78,22 @@ pub struct Args {
 }
 
 /// The ways a source is personalized, in the table's order (`before`: not at all).
-const MODES: [&str; 4] = ["before", "text", "text_lengths", "sketch"];
+const MODES: [&str; 5] = ["before", "text", "text_lengths", "text_measures", "sketch"];
 
-/// Parts whose lengths `text_lengths` says, and the least difference (cm) worth saying.
+/// Parts whose lengths `text_lengths` says.
 const SAID_PARTS: [ReshapedPart; 3] = [
     ReshapedPart::Sleeves,
     ReshapedPart::Skirt,
     ReshapedPart::Legs,
 ];
+/// Parts whose lengths and hems `text_measures` says.
+const MEASURED_PARTS: [ReshapedPart; 4] = [
+    ReshapedPart::Bodice,
+    ReshapedPart::Sleeves,
+    ReshapedPart::Skirt,
+    ReshapedPart::Legs,
+];
+/// The least difference (cm) of a length or a hem worth saying.
 const SAID_LENGTH_CM: f64 = 2.0;
 
 /// One personalized result against its target.
@@ -162,26 +174,45 @@ fn part_length(
     (!lengths.is_empty()).then(|| lengths.iter().sum::<f64>() / lengths.len() as f64)
 }
 
-/// The clauses that say how much longer or shorter than in `result` the target's sleeves, skirt
-/// and legs are, where both have them and they differ by [`SAID_LENGTH_CM`] or more.
-fn length_clauses(result: &PredictedPattern, target: &TestItem) -> Vec<String> {
+/// A part's measure in `pattern` (`panel_slots` giving each panel's slot), if it has one.
+type Measure = fn(&Pattern, &[(String, usize)], ReshapedPart) -> Option<f64>;
+
+/// The clauses that say how much longer or shorter than in `result` the target's `parts` are
+/// and, `with_hems`, how much wider or narrower their hems are round each opening, where both
+/// have the part and it differs by [`SAID_LENGTH_CM`] or more.
+fn measure_clauses(
+    result: &PredictedPattern,
+    target: &TestItem,
+    parts: &[ReshapedPart],
+    with_hems: bool,
+) -> Vec<String> {
     let target_slots: Vec<(String, usize)> = target
         .truth
         .iter()
         .map(|t| (t.name.clone(), t.slot))
         .collect();
-    SAID_PARTS
-        .iter()
-        .filter_map(|&part| {
-            let have = part_length(&result.pattern, &result.panel_slots, part)?;
-            let want = part_length(&target.truth_pattern, &target_slots, part)?;
+    let hem: Measure = |pattern, slots, part| hem_round(pattern, slots, part).ok();
+    let mut measures: Vec<(Measure, [&str; 2])> = vec![(part_length, ["longer", "shorter"])];
+    if with_hems {
+        measures.push((hem, ["wider", "narrower"]));
+    }
+    let mut clauses = Vec::new();
+    for &part in parts {
+        for (measure, [more, less]) in &measures {
+            let (Some(have), Some(want)) = (
+                measure(&result.pattern, &result.panel_slots, part),
+                measure(&target.truth_pattern, &target_slots, part),
+            ) else {
+                continue;
+            };
             let by = (want - have).round();
-            (by.abs() >= SAID_LENGTH_CM).then(|| {
-                let way = if by > 0.0 { "longer" } else { "shorter" };
-                format!("{} {:.0} cm {way}", part.name(), by.abs())
-            })
-        })
-        .collect()
+            if by.abs() >= SAID_LENGTH_CM {
+                let way = if by > 0.0 { more } else { less };
+                clauses.push(format!("{} {:.0} cm {way}", part.name(), by.abs()));
+            }
+        }
+    }
+    clauses
 }
 
 /// How far off (a share, either way) a sketch's size is from the target panel's: people draw
@@ -216,13 +247,14 @@ fn sketch_instruction(target: &TestItem, rng: &mut ChaCha8Rng) -> Instruction {
     instruction
 }
 
-/// The four results of pair number `pair`: before, and after each way of personalizing.
+/// The results of pair number `pair`, in [`MODES`]' order: before, and after each way of
+/// personalizing.
 fn transfer(
     predictor: &PatternPredictor,
     pair: usize,
     source: &TestItem,
     target: &TestItem,
-) -> Result<[TransferScore; 4]> {
+) -> Result<[TransferScore; MODES.len()]> {
     let (scan, before) = block_on(predictor.predict_cloud(&source.cloud, no_pause))?;
     let from_active = Instruction::from_active(&before.active_slots());
     let said = |text: &str| -> Result<PredictedPattern> {
@@ -235,12 +267,15 @@ fn transfer(
     };
     let named = format!("make it a {}", everyday_name(&target.garment_type));
     let text = said(&named)?;
-    let clauses = length_clauses(&text, target);
-    let text_lengths = if clauses.is_empty() {
-        text.clone()
-    } else {
-        said(&format!("{named}, {}", clauses.join(", ")))?
+    let said_with = |clauses: Vec<String>| -> Result<PredictedPattern> {
+        if clauses.is_empty() {
+            Ok(text.clone())
+        } else {
+            said(&format!("{named}, {}", clauses.join(", ")))
+        }
     };
+    let text_lengths = said_with(measure_clauses(&text, target, &SAID_PARTS, false))?;
+    let text_measures = said_with(measure_clauses(&text, target, &MEASURED_PARTS, true))?;
     // The drawing's own seed, apart from the pair's pick of target (seeded by the pair's number).
     let mut by_eye = ChaCha8Rng::seed_from_u64((pair as u64) | (1 << 32));
     let instruction = sketch_instruction(target, &mut by_eye);
@@ -262,6 +297,7 @@ fn transfer(
         score(&before, &target.truth),
         score(&text, &target.truth),
         score(&text_lengths, &target.truth),
+        score(&text_measures, &target.truth),
         sketch_score,
     ])
 }
@@ -356,7 +392,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         );
     }
     let bar = ProgressBar::new(pairs.len() as u64);
-    let mut scored: Vec<(bool, [TransferScore; 4])> = Vec::new();
+    let mut scored: Vec<(bool, [TransferScore; MODES.len()])> = Vec::new();
     for (pair, &(source, target)) in pairs.iter().enumerate() {
         let scores = transfer(&predictor, pair, &items[source], &items[target])
             .with_context(|| format!("the pair {source} -> {target}"))?;
