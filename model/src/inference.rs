@@ -91,6 +91,9 @@ impl Prompt {
 pub struct EncodedScan {
     /// The transform from the scan's frame (cm) to the network's unit frame.
     pub normalization: Normalization,
+    /// Each slot's presence confidence over the scan's views, once the scan is recognized
+    /// (the predict crate's `recognize` sets it); `None` for a scan only encoded.
+    pub presence: Option<Vec<f32>>,
     scene: SceneEncoding,
 }
 
@@ -192,6 +195,7 @@ impl Predictor {
         let points = Tensor::from_data(TensorData::new(unit, [1, count, 3]), &self.device);
         EncodedScan {
             normalization,
+            presence: None,
             scene: self.model.encode(points, &patches),
         }
     }

@@ -12,6 +12,7 @@ mod reshaping;
 mod scan_cloud;
 mod sketching;
 mod stage;
+mod typical_outline;
 
 pub use decode_memo::{DECODE_MEMO_CAPACITY, DecodeMemo};
 pub use garment_vote::garment_vote;
@@ -25,6 +26,7 @@ pub use reshaping::{apply_reshapes, hem_round, panel_length, reshaped_part_of};
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
 pub use sketching::{apply_sketches, drawn_sketch};
 pub use stage::{Stage, no_pause};
+pub use typical_outline::{TypicalOutlines, apply_typical_outlines};
 
 /// The device the network runs on (flex on the CPU, wgpu/WebGPU on the GPU).
 pub use model::Device;

@@ -23,6 +23,7 @@ use crate::reshaping::apply_reshapes;
 use crate::scan_cloud::PRESENCE_VIEWS;
 use crate::sketching::apply_sketches;
 use crate::stage::{Stage, no_pause};
+use crate::typical_outline::apply_typical_outlines;
 
 /// Why a prediction could not be made.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -62,6 +63,9 @@ pub struct PredictedPattern {
     pub reshaped: Vec<String>,
     /// What each of the design's sketches did to its panel (one line each), or why not.
     pub sketched: Vec<String>,
+    /// The panels given their slot's typical outline, the scan not showing them (see
+    /// [`apply_typical_outlines`]), one line each.
+    pub typical: Vec<String>,
 }
 
 impl PredictedPattern {
@@ -188,7 +192,8 @@ impl PatternPredictor {
             kept.get_or_insert(scan);
             pause(Stage::Encoded { view }).await;
         }
-        let scan = kept.expect("at least one view");
+        let mut scan = kept.expect("at least one view");
+        scan.presence = Some(confidences.clone());
         Ok(RecognizedScan { scan, confidences })
     }
 
@@ -238,7 +243,7 @@ impl PatternPredictor {
         let predicted = self
             .predict_paused(scan, &instruction_prompt(instruction), pause)
             .await?;
-        Ok(drawn_and_reshaped(predicted, instruction))
+        Ok(drawn_and_reshaped(predicted, scan, instruction))
     }
 
     /// [`Self::predict_instruction`], reading the decoder's output from `memo` when the
@@ -266,7 +271,7 @@ impl PatternPredictor {
         };
         let predicted = prediction_to_pattern(prediction, &prompt, self.source);
         pause(Stage::Assembled).await;
-        Ok(drawn_and_reshaped(predicted, instruction))
+        Ok(drawn_and_reshaped(predicted, scan, instruction))
     }
 
     /// The pattern of `scan` under `prompt`, awaiting `pause` after the decoder
@@ -285,12 +290,17 @@ impl PatternPredictor {
     }
 }
 
-/// `predicted` with `instruction`'s sketched panels drawn along their sketches and its reshapes
-/// applied, each reported.
+/// `predicted` with the panels that `scan` does not show given their slots' typical outlines
+/// ([`apply_typical_outlines`]), `instruction`'s sketched panels drawn along their sketches and
+/// its reshapes applied, each reported.
 fn drawn_and_reshaped(
     mut predicted: PredictedPattern,
+    scan: &EncodedScan,
     instruction: &Instruction,
 ) -> PredictedPattern {
+    if let Some(shown) = scan.presence.as_deref().and_then(garment_vote) {
+        predicted.typical = apply_typical_outlines(&mut predicted, &shown, instruction);
+    }
     predicted.sketched = apply_sketches(&mut predicted, instruction);
     predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);
     predicted
@@ -412,6 +422,7 @@ pub fn prediction_to_untrued_pattern(
         truing: TruingReport::default(),
         reshaped: Vec::new(),
         sketched: Vec::new(),
+        typical: Vec::new(),
     }
 }
 

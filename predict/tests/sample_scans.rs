@@ -396,6 +396,51 @@ fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems()
     assert!(widened.iter().all(|w| *w >= 1.15), "{widened:?}");
 }
 
+#[test]
+fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_as_large_as_predicted() {
+    let predictor = predictor();
+    let (scan, first, plain) = predicted_as_page_does(&predictor, "tee");
+    let hoods = 7..=8;
+    assert!(
+        panels_in(&first, hoods.clone()).is_empty(),
+        "the tee has no hood"
+    );
+    let instruction = interpret("make it a hoodie").apply(&plain);
+    let hoodie = block_on(predictor.predict_instruction(&scan, &instruction, no_pause)).unwrap();
+    assert_valid(&hoodie, "make it a hoodie");
+    // The network's own guess at the hood, decoded under the same prompt.
+    let guessed = block_on(predictor.predict(&scan, &instruction_prompt(&instruction))).unwrap();
+    let typical = predict::TypicalOutlines::bundled();
+    for slot in hoods {
+        let outline = typical.slots[slot].as_ref().expect("a typical hood");
+        let likeness = |p: &PredictedPattern| {
+            let panel = panels_in(p, slot..=slot)[0];
+            pattern::sketch_fit::silhouette_iou(panel, outline)
+        };
+        let (now, guess) = (likeness(&hoodie), likeness(&guessed));
+        assert!(
+            now >= 0.85,
+            "slot {slot}: IoU {now:.2} with its typical outline"
+        );
+        assert!(
+            now > guess,
+            "slot {slot}: {now:.2}, the network's guess {guess:.2}"
+        );
+        // As large as the network made it, give or take what truing the seams moved.
+        let size = |p: &PredictedPattern| panels_in(p, slot..=slot)[0].bounding_box().size();
+        let (a, b) = (size(&hoodie), size(&guessed));
+        assert!(
+            (a.width / b.width - 1.0).abs() < 0.15 && (a.height / b.height - 1.0).abs() < 0.15,
+            "slot {slot}: {a:?} against {b:?}"
+        );
+    }
+    // Exactly the panels whose slots the tee's own prediction lacks (the hood, the hoodie's
+    // open front).
+    let (had, now) = (first.active_slots(), hoodie.active_slots());
+    let unshown = (0..now.len()).filter(|&s| now[s] && !had[s]).count();
+    assert_eq!(hoodie.typical.len(), unshown, "{:?}", hoodie.typical);
+}
+
 /// How long (cm) the hem of `part` of `predicted` is round one opening.
 fn hem_round(predicted: &PredictedPattern, part: design::ReshapedPart) -> f64 {
     predict::hem_round(&predicted.pattern, &predicted.panel_slots, part).expect("a hem")

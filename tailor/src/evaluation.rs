@@ -346,6 +346,7 @@ mod tests {
             truing: TruingReport::default(),
             reshaped: Vec::new(),
             sketched: Vec::new(),
+            typical: Vec::new(),
         }
     }
 

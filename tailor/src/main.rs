@@ -45,6 +45,9 @@ enum Command {
     /// The personalization table: scans of test garments turned towards garments of other
     /// types by name, by name and lengths, and by sketches, scored on the patterns the app gives.
     Transfers(commands::transfers::Args),
+    /// Each class slot's typical outline among a dataset's garments, for the panels a scan
+    /// does not show.
+    Typical(commands::typical::Args),
     /// Store trained weights with their matrices in 8 bits (a third of the f16 file).
     Quantize(commands::quantize::Args),
     /// Predict the sewing pattern of a garment scan, optionally personalized by a prompt.
@@ -67,6 +70,7 @@ fn main() -> ExitCode {
         Command::Train(args) => commands::train::run(args),
         Command::Frames(args) => commands::frames::run(args),
         Command::Transfers(args) => commands::transfers::run(args),
+        Command::Typical(args) => commands::typical::run(args),
         Command::Quantize(args) => commands::quantize::run(args),
         Command::Eval(args) => commands::eval::run(args),
         Command::Predict(args) => commands::predict::run(args),

@@ -3,15 +3,15 @@
 //! what the network's outlines add over knowing only which panels a garment has.
 
 use std::collections::BTreeMap;
-use std::fs;
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use kurbo::{Point, Vec2};
-use pattern::{Panel, Pattern};
+use pattern::Panel;
 use predict::PredictedPattern;
-use serde_json::Value;
 use training::example_loader::split_items;
+
+use crate::commands::slotted_panels;
 
 /// Each slot's mean panel outline, centred on its bounding box.
 #[derive(Clone, Debug, Default)]
@@ -36,25 +36,14 @@ impl TemplateMeans {
     pub fn from_training(data_dir: &Path) -> Result<Self> {
         let mut by_slot: BTreeMap<usize, BTreeMap<usize, Vec<Vec<Point>>>> = BTreeMap::new();
         for dir in split_items(data_dir, "train")? {
-            let meta: Value = serde_json::from_str(&fs::read_to_string(dir.join("meta.json"))?)
-                .with_context(|| format!("{}: bad meta.json", dir.display()))?;
-            let pattern = Pattern::from_json(&fs::read_to_string(dir.join("pattern.json"))?)
-                .with_context(|| format!("{}: bad pattern.json", dir.display()))?;
-            let names = meta["panels"].as_array().cloned().unwrap_or_default();
-            let slots = meta["slots"].as_array().cloned().unwrap_or_default();
-            for (name, slot) in names.iter().zip(&slots) {
-                let (Some(name), Some(slot)) = (name.as_str(), slot.as_u64()) else {
-                    continue;
-                };
-                if let Some(panel) = pattern.panels.get(name) {
-                    let points = centred_loop(panel);
-                    by_slot
-                        .entry(slot as usize)
-                        .or_default()
-                        .entry(points.len())
-                        .or_default()
-                        .push(points);
-                }
+            for (slot, panel) in slotted_panels(&dir)? {
+                let points = centred_loop(&panel);
+                by_slot
+                    .entry(slot)
+                    .or_default()
+                    .entry(points.len())
+                    .or_default()
+                    .push(points);
             }
         }
         let loops = by_slot

@@ -141,6 +141,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
         eprintln!("understood: {understood}");
     }
     let predicted = &result.predicted;
+    for line in &predicted.typical {
+        eprintln!("typical: {line}");
+    }
     for line in &predicted.sketched {
         eprintln!("sketched: {line}");
     }
