@@ -26,7 +26,7 @@ pub use reshaping::{apply_reshapes, hem_round, panel_length, reshaped_part_of};
 pub use scan_cloud::{PRESENCE_VIEWS, SAMPLING_SEED, SCAN_POINTS, scan_cloud};
 pub use sketching::{apply_sketches, drawn_sketch};
 pub use stage::{Stage, no_pause};
-pub use typical_outline::{TypicalOutlines, apply_typical_outlines};
+pub use typical_outline::{TypicalOutlines, TypicalPanel, apply_typical_outlines};
 
 /// The device the network runs on (flex on the CPU, wgpu/WebGPU on the GPU).
 pub use model::Device;

@@ -1,19 +1,20 @@
 //! Each class slot's typical outline, for the panels a prediction has that its scan does not
 //! show: slots a prompt switched on that the network's vote did not find ("make it a dress" on a
 //! tee's scan: the skirt). For such a panel the network has only a guess from another garment;
-//! the slot's typical outline among the training garments, drawn as large as the network makes
-//! the panel, is nearer what people make (see the README's personalization table).
+//! the slot's typical panel among the training garments, its outline at its size, centred where
+//! the network puts the panel, is nearer what people make (see the README's personalization
+//! table): the network's guess is further off in size than in shape.
 //!
 //! The file `typical_outlines.json` (written by `tailor typical`) is
-//! `{"source": TEXT, "slots": [OUTLINE or null, ...]}`, one entry per class slot in slot order.
-//! An OUTLINE is a closed loop `[[x, y], ...]` in the slot's own panel frame (y up, as the
-//! templates draw it), scaled into the unit box centred on the origin (-0.5 to 0.5 along each
-//! axis).
+//! `{"source": TEXT, "slots": [PANEL or null, ...]}`, one entry per class slot in slot order.
+//! A PANEL is `{"outline": [[x, y], ...], "size_cm": [width, height]}`: the outline a closed loop
+//! in the slot's own panel frame (y up, as the templates draw it), scaled into the unit box
+//! centred on the origin (-0.5 to 0.5 along each axis), and the size of the box it is drawn in.
 
 use std::sync::OnceLock;
 
 use design::{Instruction, SlotState};
-use kurbo::{Point, Rect};
+use kurbo::{Point, Size};
 use pattern::classes::mirror_slot_pairs;
 use pattern::geometry::points_bounds;
 use pattern::sketch_fit::fit_as_drawn;
@@ -22,13 +23,22 @@ use serde_json::{Value, json};
 
 use crate::pattern_predictor::PredictedPattern;
 
-/// The typical outline of each class slot (`None` where no garment had the slot).
+/// One class slot's typical panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TypicalPanel {
+    /// Its outline in the unit box.
+    pub outline: Vec<Point>,
+    /// The size (cm) of the box it is drawn in.
+    pub size_cm: Size,
+}
+
+/// The typical panel of each class slot (`None` where no garment had the slot).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TypicalOutlines {
     /// How the outlines were made (the command and its dataset).
     pub source: String,
-    /// Per class slot, its outline in the unit box.
-    pub slots: Vec<Option<Vec<Point>>>,
+    /// Per class slot, its typical panel.
+    pub slots: Vec<Option<TypicalPanel>>,
 }
 
 impl TypicalOutlines {
@@ -49,17 +59,25 @@ impl TypicalOutlines {
             .as_array()
             .ok_or("no \"slots\" list")?
             .iter()
-            .map(|outline| match outline {
-                Value::Null => Ok(None),
-                Value::Array(points) => points
+            .map(|panel| {
+                if panel.is_null() {
+                    return Ok(None);
+                }
+                let pair = |p: &Value| match (p[0].as_f64(), p[1].as_f64()) {
+                    (Some(x), Some(y)) => Ok((x, y)),
+                    _ => Err(format!("not a pair [x, y]: {p}")),
+                };
+                let outline = panel["outline"]
+                    .as_array()
+                    .ok_or_else(|| format!("a panel without its outline: {panel}"))?
                     .iter()
-                    .map(|p| match (p[0].as_f64(), p[1].as_f64()) {
-                        (Some(x), Some(y)) => Ok(Point::new(x, y)),
-                        _ => Err(format!("a point is not [x, y]: {p}")),
-                    })
-                    .collect::<Result<Vec<Point>, String>>()
-                    .map(Some),
-                other => Err(format!("an outline is neither a list nor null: {other}")),
+                    .map(|p| pair(p).map(|(x, y)| Point::new(x, y)))
+                    .collect::<Result<Vec<Point>, String>>()?;
+                let (width, height) = pair(&panel["size_cm"])?;
+                Ok(Some(TypicalPanel {
+                    outline,
+                    size_cm: Size::new(width, height),
+                }))
             })
             .collect::<Result<Vec<_>, String>>()?;
         Ok(TypicalOutlines { source, slots })
@@ -71,35 +89,40 @@ impl TypicalOutlines {
         let slots: Vec<Value> = self
             .slots
             .iter()
-            .map(|outline| match outline {
-                Some(points) => json!(
-                    points
+            .map(|panel| match panel {
+                Some(panel) => json!({
+                    "outline": panel
+                        .outline
                         .iter()
                         .map(|p| [round(p.x), round(p.y)])
-                        .collect::<Vec<_>>()
-                ),
+                        .collect::<Vec<_>>(),
+                    "size_cm": [round(panel.size_cm.width), round(panel.size_cm.height)],
+                }),
                 None => Value::Null,
             })
             .collect();
         json!({"source": self.source, "slots": slots}).to_string()
     }
 
-    /// Slot `slot`'s outline stretched over the box `r` (cm, in the panel's frame).
-    pub fn in_box(&self, slot: usize, r: Rect) -> Option<Vec<Point>> {
-        let unit = self.slots.get(slot)?.as_ref()?;
-        let centre = r.center();
+    /// Slot `slot`'s typical outline at its typical size, centred on `centre` (cm, in the
+    /// panel's frame).
+    pub fn placed(&self, slot: usize, centre: Point) -> Option<Vec<Point>> {
+        let panel = self.slots.get(slot)?.as_ref()?;
+        let Size { width, height } = panel.size_cm;
         Some(
-            unit.iter()
-                .map(|p| Point::new(centre.x + p.x * r.width(), centre.y + p.y * r.height()))
+            panel
+                .outline
+                .iter()
+                .map(|p| Point::new(centre.x + p.x * width, centre.y + p.y * height))
                 .collect(),
         )
     }
 }
 
 /// Gives each panel of `predicted` whose slot `shown` (the network's vote on the scan) does not
-/// hold, and `instruction` does not sketch, its slot's typical outline stretched over the
-/// panel's bounding box (its vertices, edges and placement kept), then trues the seams; one line
-/// per panel says what was done.
+/// hold, and `instruction` does not sketch, its slot's typical outline at its typical size,
+/// centred on the panel's bounding box (its vertices, edges and placement kept), then trues the
+/// seams; one line per panel says what was done.
 pub fn apply_typical_outlines(
     predicted: &mut PredictedPattern,
     shown: &[bool],
@@ -113,14 +136,15 @@ pub fn apply_typical_outlines(
             continue;
         }
         let panel = &predicted.pattern.panels[&name];
-        let Some(silhouette) = outlines.in_box(slot, points_bounds(&panel.flatten(0.05))) else {
+        let centre = points_bounds(&panel.flatten(0.05)).center();
+        let Some(silhouette) = outlines.placed(slot, centre) else {
             continue;
         };
         match fit_as_drawn(panel, &silhouette) {
             Ok(fitted) => {
                 predicted.pattern.panels.insert(name.clone(), fitted);
                 notes.push(format!(
-                    "{name}: its slot's typical outline, as large as predicted (the scan does not show it)"
+                    "{name}: its slot's typical outline and size (the scan does not show it)"
                 ));
             }
             Err(why) => notes.push(format!("{name}: kept as predicted: {why}")),
@@ -140,13 +164,13 @@ mod tests {
     fn the_bundled_outlines_read_and_round_trip_with_one_per_slot() {
         let bundled = TypicalOutlines::bundled();
         assert_eq!(bundled.slots.len(), model::SLOT_COUNT);
-        assert!(bundled.slots.iter().flatten().all(|o| o.len() >= 3));
+        assert!(bundled.slots.iter().flatten().all(|p| p.outline.len() >= 3));
         let again = TypicalOutlines::from_json(&bundled.to_json()).unwrap();
         assert_eq!(&again, bundled);
     }
 
     #[test]
-    fn an_outline_is_stretched_over_the_box_it_is_given() {
+    fn an_outline_is_placed_at_its_size_round_the_centre_it_is_given() {
         let square = vec![
             Point::new(-0.5, -0.5),
             Point::new(0.5, -0.5),
@@ -155,13 +179,17 @@ mod tests {
         ];
         let outlines = TypicalOutlines {
             source: String::new(),
-            slots: vec![None, Some(square)],
+            slots: vec![
+                None,
+                Some(TypicalPanel {
+                    outline: square,
+                    size_cm: Size::new(40.0, 60.0),
+                }),
+            ],
         };
-        let placed = outlines
-            .in_box(1, Rect::new(10.0, 0.0, 50.0, 60.0))
-            .unwrap();
+        let placed = outlines.placed(1, Point::new(30.0, 30.0)).unwrap();
         assert_eq!(placed[0], Point::new(10.0, 0.0));
         assert_eq!(placed[2], Point::new(50.0, 60.0));
-        assert!(outlines.in_box(0, Rect::ZERO).is_none());
+        assert!(outlines.placed(0, Point::ZERO).is_none());
     }
 }

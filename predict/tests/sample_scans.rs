@@ -397,7 +397,7 @@ fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems()
 }
 
 #[test]
-fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_as_large_as_predicted() {
+fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_and_size() {
     let predictor = predictor();
     let (scan, first, plain) = predicted_as_page_does(&predictor, "tee");
     let hoods = 7..=8;
@@ -412,11 +412,10 @@ fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_as_large
     let guessed = block_on(predictor.predict(&scan, &instruction_prompt(&instruction))).unwrap();
     let typical = predict::TypicalOutlines::bundled();
     for slot in hoods {
-        let outline = typical.slots[slot].as_ref().expect("a typical hood");
-        let likeness = |p: &PredictedPattern| {
-            let panel = panels_in(p, slot..=slot)[0];
-            pattern::sketch_fit::silhouette_iou(panel, outline)
-        };
+        let hood = typical.slots[slot].as_ref().expect("a typical hood");
+        let panel = |p: &PredictedPattern| panels_in(p, slot..=slot)[0].clone();
+        let likeness =
+            |p: &PredictedPattern| pattern::sketch_fit::silhouette_iou(&panel(p), &hood.outline);
         let (now, guess) = (likeness(&hoodie), likeness(&guessed));
         assert!(
             now >= 0.85,
@@ -426,12 +425,14 @@ fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_as_large
             now > guess,
             "slot {slot}: {now:.2}, the network's guess {guess:.2}"
         );
-        // As large as the network made it, give or take what truing the seams moved.
-        let size = |p: &PredictedPattern| panels_in(p, slot..=slot)[0].bounding_box().size();
-        let (a, b) = (size(&hoodie), size(&guessed));
+        // At its typical size, give or take what truing the seams moved.
+        let size = panel(&hoodie).bounding_box().size();
+        let off = |a: f64, b: f64| (a / b - 1.0).abs();
         assert!(
-            (a.width / b.width - 1.0).abs() < 0.15 && (a.height / b.height - 1.0).abs() < 0.15,
-            "slot {slot}: {a:?} against {b:?}"
+            off(size.width, hood.size_cm.width) < 0.15
+                && off(size.height, hood.size_cm.height) < 0.15,
+            "slot {slot}: {size:?} against {:?}",
+            hood.size_cm
         );
     }
     // Exactly the panels whose slots the tee's own prediction lacks (the hood, the hoodie's

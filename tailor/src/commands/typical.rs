@@ -4,7 +4,7 @@
 //! `typical_outline` module). A slot's typical outline is its medoid: of the slot's first N
 //! outlines in the split, each scaled into the unit box, the one whose mean IoU with the others
 //! is highest (a real panel's outline, which an average of outlines with different corners is
-//! not).
+//! not); its typical size is the median width and height of all the slot's panels in the split.
 
 use std::fs;
 use std::path::PathBuf;
@@ -12,12 +12,14 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use kurbo::Point;
+use kurbo::Size;
 use pattern::classes::PANEL_CLASS_COUNT;
 use pattern::geometry::{points_bounds, polygon_contains};
-use predict::TypicalOutlines;
+use predict::{TypicalOutlines, TypicalPanel};
 use training::example_loader::split_items;
 
 use super::slotted_panels;
+use crate::drape_back::median;
 
 /// Arguments of `tailor typical`.
 #[derive(clap::Args)]
@@ -98,12 +100,20 @@ fn medoid(outlines: &[Vec<Point>]) -> Option<Vec<Point>> {
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
     let mut by_slot: Vec<Vec<Vec<Point>>> = vec![Vec::new(); PANEL_CLASS_COUNT];
+    let mut sizes: Vec<(Vec<f64>, Vec<f64>)> = vec![Default::default(); PANEL_CLASS_COUNT];
     for dir in split_items(&args.data, &args.split)? {
         for (slot, panel) in slotted_panels(&dir)? {
-            if let Some(outlines) = by_slot.get_mut(slot)
-                && outlines.len() < args.per_slot
-            {
-                outlines.push(in_unit_box(&panel.flatten(FLATTEN_CM)));
+            let (Some(outlines), Some((widths, heights))) =
+                (by_slot.get_mut(slot), sizes.get_mut(slot))
+            else {
+                continue;
+            };
+            let outline = panel.flatten(FLATTEN_CM);
+            let r = points_bounds(&outline);
+            widths.push(r.width());
+            heights.push(r.height());
+            if outlines.len() < args.per_slot {
+                outlines.push(in_unit_box(&outline));
             }
         }
     }
@@ -123,7 +133,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
             "tailor typical --data {dataset} --split {} --per-slot {}",
             args.split, args.per_slot
         ),
-        slots: by_slot.iter().map(|o| medoid(o)).collect(),
+        slots: by_slot
+            .iter()
+            .zip(&sizes)
+            .map(|(outlines, (widths, heights))| {
+                Some(TypicalPanel {
+                    outline: medoid(outlines)?,
+                    size_cm: Size::new(median(widths)?, median(heights)?),
+                })
+            })
+            .collect(),
     };
     for (slot, outlines) in by_slot.iter().enumerate() {
         println!("slot {slot:2}: the medoid of {} outlines", outlines.len());
