@@ -56,7 +56,12 @@ impl Span {
 
     /// How much of an edit a point at position `t` takes: 0 above the cut, 1 at the hem.
     fn share(self, t: f64) -> f64 {
-        ((t - self.cut()) / (self.hem - self.cut()).max(1e-9)).clamp(0.0, 1.0)
+        self.share_below(self.cut(), t)
+    }
+
+    /// [`Self::share`] with the kept top ending at `cut`.
+    fn share_below(self, cut: f64, t: f64) -> f64 {
+        ((t - cut) / (self.hem - cut).max(1e-9)).clamp(0.0, 1.0)
     }
 }
 
@@ -64,21 +69,30 @@ impl Span {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReshapeError(pub String);
 
+/// The most of what lies below the kept top that a shortening takes away.
+const MOST_TAKEN_BELOW: f64 = 0.9;
+
+/// The least share of a panel's length, from its top, that a shortening keeps as it is.
+const LEAST_KEPT_TOP_SHARE: f64 = 0.1;
+
 /// Makes `panel` `cm` longer (shorter when negative) at its hem, along `along` (a unit vector
-/// of the panel's frame pointing from its top to its hem).
+/// of the panel's frame pointing from its top to its hem). A shortening that would take more
+/// than nine tenths of what lies below the kept top keeps less of the top, down to a tenth of
+/// the panel's length (a long sleeve made short keeps less than a third of its cap as it was).
 pub fn lengthen(panel: &mut Panel, along: Vec2, cm: f64) -> Result<(), ReshapeError> {
     let span = Span::of(panel, along);
-    let below_cut = span.hem - span.cut();
-    if cm < -0.9 * below_cut {
+    let cut = span.cut().min(span.hem + cm / MOST_TAKEN_BELOW);
+    let least_cut = span.top + LEAST_KEPT_TOP_SHARE * span.length();
+    if cut < least_cut {
         return Err(ReshapeError(format!(
-            "it is {:.0} cm long and keeps its top {:.0} cm: it can be at most {:.0} cm shorter",
+            "it is {:.0} cm long and keeps at least its top {:.0} cm: it can be at most {:.0} cm shorter",
             span.length(),
-            span.cut() - span.top,
-            0.9 * below_cut
+            least_cut - span.top,
+            MOST_TAKEN_BELOW * (span.hem - least_cut)
         )));
     }
     for v in &mut panel.vertices {
-        let share = span.share(v.to_vec2().dot(along));
+        let share = span.share_below(cut, v.to_vec2().dot(along));
         *v += along * (cm * share);
     }
     Ok(())
@@ -318,14 +332,25 @@ mod tests {
     }
 
     #[test]
-    fn shortening_past_the_kept_top_is_refused_with_the_limit() {
-        let mut p = skirt_panel();
+    fn a_deep_shortening_keeps_less_of_the_top_and_one_past_a_tenth_is_refused() {
         let down = Vec2::new(0.0, -1.0);
-        let err = lengthen(&mut p, down, -45.0).unwrap_err();
-        assert!(err.0.contains("at most 36 cm shorter"), "{err:?}");
-        assert_eq!(p, skirt_panel(), "a refused edit changes nothing");
+        let mut p = skirt_panel();
         lengthen(&mut p, down, -15.0).unwrap();
         assert!((Span::of(&p, down).length() - 45.0).abs() < 1e-9);
+        // 60 cm long: 45 cm off is more than nine tenths of the lower 40 cm, so the kept top
+        // shrinks to the top 10 cm (45 cm is nine tenths of the 50 below it).
+        let mut p = skirt_panel();
+        lengthen(&mut p, down, -45.0).unwrap();
+        assert!((Span::of(&p, down).length() - 15.0).abs() < 1e-9);
+        assert_eq!(
+            &p.vertices[2..],
+            &skirt_panel().vertices[2..],
+            "the waist stays"
+        );
+        let mut p = skirt_panel();
+        let err = lengthen(&mut p, down, -50.0).unwrap_err();
+        assert!(err.0.contains("at most 49 cm shorter"), "{err:?}");
+        assert_eq!(p, skirt_panel(), "a refused edit changes nothing");
     }
 
     #[test]
