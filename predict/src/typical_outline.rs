@@ -1,14 +1,16 @@
 //! Each class slot's typical outline, for the panels a prediction has that its scan does not
 //! show: slots a prompt switched on that the network's vote did not find ("make it a dress" on a
 //! tee's scan: the skirt). For such a panel the network has only a guess from another garment;
-//! the slot's typical panel among the training garments, its outline at its size, centred where
-//! the network puts the panel, is nearer what people make (see the README's personalization
-//! table): the network's guess is further off in size than in shape.
+//! the slot's typical panel among the training garments of the type nearest the one asked for,
+//! its outline at its size, centred where the network puts the panel, is nearer what people make
+//! (see the README's personalization table): the network's guess is further off in size than in
+//! shape, and a slot's size differs from type to type (a tee's front is twice a dress's bodice).
 //!
 //! The file `typical_outlines.json` (written by `tailor typical`) is
-//! `{"source": TEXT, "slots": [PANEL or null, ...]}`, one entry per class slot in slot order.
-//! A PANEL is `{"outline": [[x, y], ...], "size_cm": [width, height]}`: the outline a closed loop
-//! in the slot's own panel frame (y up, as the templates draw it), scaled into the unit box
+//! `{"source": TEXT, "slots": [[PANEL, ...], ...]}`, one list per class slot in slot order, a
+//! PANEL for each garment type of the training set that has the slot. A PANEL is
+//! `{"type": NAME, "outline": [[x, y], ...], "size_cm": [width, height]}`: the outline a closed
+//! loop in the slot's own panel frame (y up, as the templates draw it), scaled into the unit box
 //! centred on the origin (-0.5 to 0.5 along each axis), and the size of the box it is drawn in.
 
 use std::sync::OnceLock;
@@ -16,6 +18,7 @@ use std::sync::OnceLock;
 use design::{Instruction, SlotState};
 use kurbo::{Point, Size};
 use pattern::classes::mirror_slot_pairs;
+use pattern::garment_sets::template_slot_set;
 use pattern::geometry::points_bounds;
 use pattern::sketch_fit::fit_as_drawn;
 use pattern::true_seams;
@@ -23,22 +26,35 @@ use serde_json::{Value, json};
 
 use crate::pattern_predictor::PredictedPattern;
 
-/// One class slot's typical panel.
+/// One class slot's typical panel in the garments of one type.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TypicalPanel {
+    /// The garment type (a template's name).
+    pub garment_type: String,
     /// Its outline in the unit box.
     pub outline: Vec<Point>,
     /// The size (cm) of the box it is drawn in.
     pub size_cm: Size,
 }
 
-/// The typical panel of each class slot (`None` where no garment had the slot).
+impl TypicalPanel {
+    /// The outline at its size, centred on `centre` (cm, in the panel's frame).
+    pub fn placed(&self, centre: Point) -> Vec<Point> {
+        let Size { width, height } = self.size_cm;
+        self.outline
+            .iter()
+            .map(|p| Point::new(centre.x + p.x * width, centre.y + p.y * height))
+            .collect()
+    }
+}
+
+/// The typical panels of each class slot, one per garment type that has it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TypicalOutlines {
     /// How the outlines were made (the command and its dataset).
     pub source: String,
-    /// Per class slot, its typical panel.
-    pub slots: Vec<Option<TypicalPanel>>,
+    /// Per class slot, its typical panels.
+    pub slots: Vec<Vec<TypicalPanel>>,
 }
 
 impl TypicalOutlines {
@@ -59,25 +75,13 @@ impl TypicalOutlines {
             .as_array()
             .ok_or("no \"slots\" list")?
             .iter()
-            .map(|panel| {
-                if panel.is_null() {
-                    return Ok(None);
-                }
-                let pair = |p: &Value| match (p[0].as_f64(), p[1].as_f64()) {
-                    (Some(x), Some(y)) => Ok((x, y)),
-                    _ => Err(format!("not a pair [x, y]: {p}")),
-                };
-                let outline = panel["outline"]
+            .map(|panels| {
+                panels
                     .as_array()
-                    .ok_or_else(|| format!("a panel without its outline: {panel}"))?
+                    .ok_or_else(|| format!("a slot's entry is not a list: {panels}"))?
                     .iter()
-                    .map(|p| pair(p).map(|(x, y)| Point::new(x, y)))
-                    .collect::<Result<Vec<Point>, String>>()?;
-                let (width, height) = pair(&panel["size_cm"])?;
-                Ok(Some(TypicalPanel {
-                    outline,
-                    size_cm: Size::new(width, height),
-                }))
+                    .map(read_panel)
+                    .collect::<Result<Vec<_>, String>>()
             })
             .collect::<Result<Vec<_>, String>>()?;
         Ok(TypicalOutlines { source, slots })
@@ -86,49 +90,78 @@ impl TypicalOutlines {
     /// The file format described at the top of this module (coordinates to 1e-4).
     pub fn to_json(&self) -> String {
         let round = |v: f64| (v * 1e4).round() / 1e4;
-        let slots: Vec<Value> = self
-            .slots
-            .iter()
-            .map(|panel| match panel {
-                Some(panel) => json!({
+        let slots: Vec<Value> =
+            self.slots
+                .iter()
+                .map(|panels| {
+                    json!(panels.iter().map(|panel| json!({
+                    "type": panel.garment_type,
                     "outline": panel
                         .outline
                         .iter()
                         .map(|p| [round(p.x), round(p.y)])
                         .collect::<Vec<_>>(),
                     "size_cm": [round(panel.size_cm.width), round(panel.size_cm.height)],
-                }),
-                None => Value::Null,
-            })
-            .collect();
+                })).collect::<Vec<_>>())
+                })
+                .collect();
         json!({"source": self.source, "slots": slots}).to_string()
     }
 
-    /// Slot `slot`'s typical outline at its typical size, centred on `centre` (cm, in the
-    /// panel's frame).
-    pub fn placed(&self, slot: usize, centre: Point) -> Option<Vec<Point>> {
-        let panel = self.slots.get(slot)?.as_ref()?;
-        let Size { width, height } = panel.size_cm;
-        Some(
-            panel
-                .outline
-                .iter()
-                .map(|p| Point::new(centre.x + p.x * width, centre.y + p.y * height))
-                .collect(),
-        )
+    /// Slot `slot`'s typical panel in the garment type nearest a garment with the slots `active`:
+    /// the type whose template's slot set shares the most with it (intersection over union; the
+    /// first type in name order on a tie).
+    pub fn nearest(&self, slot: usize, active: &[bool]) -> Option<&TypicalPanel> {
+        let likeness = |panel: &TypicalPanel| -> f64 {
+            let Some(set) = template_slot_set(&panel.garment_type) else {
+                return 0.0;
+            };
+            let both = set.iter().zip(active).filter(|(a, b)| **a && **b).count();
+            let either = set.iter().zip(active).filter(|(a, b)| **a || **b).count();
+            both as f64 / either.max(1) as f64
+        };
+        self.slots
+            .get(slot)?
+            .iter()
+            .fold(None, |best, panel| match best {
+                Some(b) if likeness(b) >= likeness(panel) => Some(b),
+                _ => Some(panel),
+            })
     }
 }
 
+/// One PANEL of the file format described at the top of this module.
+fn read_panel(panel: &Value) -> Result<TypicalPanel, String> {
+    let pair = |p: &Value| match (p[0].as_f64(), p[1].as_f64()) {
+        (Some(x), Some(y)) => Ok((x, y)),
+        _ => Err(format!("not a pair [x, y]: {p}")),
+    };
+    let outline = panel["outline"]
+        .as_array()
+        .ok_or_else(|| format!("a panel without its outline: {panel}"))?
+        .iter()
+        .map(|p| pair(p).map(|(x, y)| Point::new(x, y)))
+        .collect::<Result<Vec<Point>, String>>()?;
+    let (width, height) = pair(&panel["size_cm"])?;
+    Ok(TypicalPanel {
+        garment_type: panel["type"].as_str().unwrap_or_default().to_string(),
+        outline,
+        size_cm: Size::new(width, height),
+    })
+}
+
 /// Gives each panel of `predicted` whose slot `shown` (the network's vote on the scan) does not
-/// hold, and `instruction` does not sketch, its slot's typical outline at its typical size,
-/// centred on the panel's bounding box (its vertices, edges and placement kept), then trues the
-/// seams; one line per panel says what was done.
+/// hold, and `instruction` does not sketch, its slot's typical outline at its typical size in
+/// the garment type nearest the prediction's slots ([`TypicalOutlines::nearest`]), centred on
+/// the panel's bounding box (its vertices, edges and placement kept), then trues the seams; one
+/// line per panel says what was done.
 pub fn apply_typical_outlines(
     predicted: &mut PredictedPattern,
     shown: &[bool],
     instruction: &Instruction,
 ) -> Vec<String> {
     let outlines = TypicalOutlines::bundled();
+    let active = predicted.active_slots();
     let mut notes = Vec::new();
     for (name, slot) in predicted.panel_slots.clone() {
         let sketched = matches!(instruction.slots.get(slot), Some(SlotState::Sketch(_)));
@@ -137,14 +170,16 @@ pub fn apply_typical_outlines(
         }
         let panel = &predicted.pattern.panels[&name];
         let centre = points_bounds(&panel.flatten(0.05)).center();
-        let Some(silhouette) = outlines.placed(slot, centre) else {
+        let Some(typical) = outlines.nearest(slot, &active) else {
             continue;
         };
+        let silhouette = typical.placed(centre);
         match fit_as_drawn(panel, &silhouette) {
             Ok(fitted) => {
                 predicted.pattern.panels.insert(name.clone(), fitted);
                 notes.push(format!(
-                    "{name}: its slot's typical outline and size (the scan does not show it)"
+                    "{name}: its slot's typical outline and size in a {} (the scan does not show it)",
+                    typical.garment_type
                 ));
             }
             Err(why) => notes.push(format!("{name}: kept as predicted: {why}")),
@@ -164,6 +199,7 @@ mod tests {
     fn the_bundled_outlines_read_and_round_trip_with_one_per_slot() {
         let bundled = TypicalOutlines::bundled();
         assert_eq!(bundled.slots.len(), model::SLOT_COUNT);
+        assert!(bundled.slots.iter().all(|panels| !panels.is_empty()));
         assert!(bundled.slots.iter().flatten().all(|p| p.outline.len() >= 3));
         let again = TypicalOutlines::from_json(&bundled.to_json()).unwrap();
         assert_eq!(&again, bundled);
@@ -177,19 +213,34 @@ mod tests {
             Point::new(0.5, 0.5),
             Point::new(-0.5, 0.5),
         ];
-        let outlines = TypicalOutlines {
-            source: String::new(),
-            slots: vec![
-                None,
-                Some(TypicalPanel {
-                    outline: square,
-                    size_cm: Size::new(40.0, 60.0),
-                }),
-            ],
+        let panel = TypicalPanel {
+            garment_type: "tee".into(),
+            outline: square,
+            size_cm: Size::new(40.0, 60.0),
         };
-        let placed = outlines.placed(1, Point::new(30.0, 30.0)).unwrap();
+        let placed = panel.placed(Point::new(30.0, 30.0));
         assert_eq!(placed[0], Point::new(10.0, 0.0));
         assert_eq!(placed[2], Point::new(50.0, 60.0));
-        assert!(outlines.placed(0, Point::ZERO).is_none());
+    }
+
+    #[test]
+    fn the_panel_comes_from_the_type_whose_slots_are_nearest() {
+        let of = |garment_type: &str, width: f64| TypicalPanel {
+            garment_type: garment_type.into(),
+            outline: Vec::new(),
+            size_cm: Size::new(width, 1.0),
+        };
+        let outlines = TypicalOutlines {
+            source: String::new(),
+            slots: vec![vec![of("jacket", 45.0), of("tee", 85.0)]],
+        };
+        let tee_hood = template_slot_set("tee_hood").unwrap();
+        assert_eq!(outlines.nearest(0, &tee_hood).unwrap().garment_type, "tee");
+        let jacket_hood = template_slot_set("jacket_hood").unwrap();
+        assert_eq!(
+            outlines.nearest(0, &jacket_hood).unwrap().garment_type,
+            "jacket"
+        );
+        assert!(outlines.nearest(1, &tee_hood).is_none());
     }
 }

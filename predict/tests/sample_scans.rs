@@ -412,7 +412,9 @@ fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_and_size
     let guessed = block_on(predictor.predict(&scan, &instruction_prompt(&instruction))).unwrap();
     let typical = predict::TypicalOutlines::bundled();
     for slot in hoods {
-        let hood = typical.slots[slot].as_ref().expect("a typical hood");
+        let hood = typical
+            .nearest(slot, &hoodie.active_slots())
+            .expect("a typical hood");
         let panel = |p: &PredictedPattern| panels_in(p, slot..=slot)[0].clone();
         let likeness =
             |p: &PredictedPattern| pattern::sketch_fit::silhouette_iou(&panel(p), &hood.outline);

@@ -36,7 +36,7 @@ impl TemplateMeans {
     pub fn from_training(data_dir: &Path) -> Result<Self> {
         let mut by_slot: BTreeMap<usize, BTreeMap<usize, Vec<Vec<Point>>>> = BTreeMap::new();
         for dir in split_items(data_dir, "train")? {
-            for (slot, panel) in slotted_panels(&dir)? {
+            for (slot, panel) in slotted_panels(&dir)?.1 {
                 let points = centred_loop(&panel);
                 by_slot
                     .entry(slot)

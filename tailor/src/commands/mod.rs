@@ -24,9 +24,9 @@ use anyhow::{Context, Result};
 use pattern::{Panel, Pattern};
 use serde_json::Value;
 
-/// Each panel of the dataset garment in `item_dir` with its class slot (from its `meta.json`
-/// and `pattern.json`), in the order `meta.json` lists them.
-pub fn slotted_panels(item_dir: &Path) -> Result<Vec<(usize, Panel)>> {
+/// The garment type of the dataset garment in `item_dir` and each of its panels with its class
+/// slot (from its `meta.json` and `pattern.json`), in the order `meta.json` lists them.
+pub fn slotted_panels(item_dir: &Path) -> Result<(String, Vec<(usize, Panel)>)> {
     let meta_path = item_dir.join("meta.json");
     let meta: Value = serde_json::from_str(
         &std::fs::read_to_string(&meta_path)
@@ -36,14 +36,16 @@ pub fn slotted_panels(item_dir: &Path) -> Result<Vec<(usize, Panel)>> {
     let mut pattern = read_pattern(&item_dir.join("pattern.json"))?;
     let names = meta["panels"].as_array().cloned().unwrap_or_default();
     let slots = meta["slots"].as_array().cloned().unwrap_or_default();
-    Ok(names
+    let garment_type = meta["type"].as_str().unwrap_or_default().to_string();
+    let panels = names
         .iter()
         .zip(&slots)
         .filter_map(|(name, slot)| {
             let panel = pattern.panels.remove(name.as_str()?)?;
             Some((usize::try_from(slot.as_u64()?).ok()?, panel))
         })
-        .collect())
+        .collect();
+    Ok((garment_type, panels))
 }
 
 /// Reads a pattern file (JSON).

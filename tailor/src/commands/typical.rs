@@ -1,11 +1,12 @@
 //! `tailor typical --data DIR [--split S] [--per-slot N] --out FILE`: each class slot's typical
-//! outline among a dataset's garments, written as the predict crate's typical outlines file
+//! panel in each garment type of a dataset, written as the predict crate's typical outlines file
 //! (`predict/src/typical_outlines.json`, the format documented in `predict`'s
-//! `typical_outline` module). A slot's typical outline is its medoid: of the slot's first N
-//! outlines in the split, each scaled into the unit box, the one whose mean IoU with the others
-//! is highest (a real panel's outline, which an average of outlines with different corners is
-//! not); its typical size is the median width and height of all the slot's panels in the split.
+//! `typical_outline` module). A slot's typical outline in a type is its medoid: of the type's
+//! first N outlines of the slot in the split, each scaled into the unit box, the one whose mean
+//! IoU with the others is highest (a real panel's outline, which an average of outlines with
+//! different corners is not); its typical size is the median width and height of all of them.
 
+use std::collections::BTreeMap;
 use std::fs;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -30,12 +31,22 @@ pub struct Args {
     /// The split whose garments count.
     #[arg(long, default_value = "train")]
     split: String,
-    /// How many outlines of each slot the medoid is chosen among (the split's first).
+    /// How many outlines of each slot and type the medoid is chosen among (the split's first).
     #[arg(long, default_value_t = 200)]
     per_slot: usize,
     /// Where to write the outlines.
     #[arg(long)]
     out: PathBuf,
+}
+
+/// One slot's panels of one garment type, as gathered from the split.
+#[derive(Clone, Debug, Default)]
+struct Gathered {
+    /// The first outlines, in the unit box.
+    outlines: Vec<Vec<Point>>,
+    /// Every panel's width and height (cm).
+    widths: Vec<f64>,
+    heights: Vec<f64>,
 }
 
 /// Cells a side of the grid on which outlines are compared.
@@ -99,25 +110,25 @@ fn medoid(outlines: &[Vec<Point>]) -> Option<Vec<Point>> {
 
 /// Runs the command.
 pub fn run(args: Args) -> Result<ExitCode> {
-    let mut by_slot: Vec<Vec<Vec<Point>>> = vec![Vec::new(); PANEL_CLASS_COUNT];
-    let mut sizes: Vec<(Vec<f64>, Vec<f64>)> = vec![Default::default(); PANEL_CLASS_COUNT];
+    // Per slot and garment type: the outlines the medoid is chosen among, and every size.
+    let mut by_slot: Vec<BTreeMap<String, Gathered>> = vec![BTreeMap::new(); PANEL_CLASS_COUNT];
     for dir in split_items(&args.data, &args.split)? {
-        for (slot, panel) in slotted_panels(&dir)? {
-            let (Some(outlines), Some((widths, heights))) =
-                (by_slot.get_mut(slot), sizes.get_mut(slot))
-            else {
+        let (garment_type, panels) = slotted_panels(&dir)?;
+        for (slot, panel) in panels {
+            let Some(types) = by_slot.get_mut(slot) else {
                 continue;
             };
+            let gathered = types.entry(garment_type.clone()).or_default();
             let outline = panel.flatten(FLATTEN_CM);
             let r = points_bounds(&outline);
-            widths.push(r.width());
-            heights.push(r.height());
-            if outlines.len() < args.per_slot {
-                outlines.push(in_unit_box(&outline));
+            gathered.widths.push(r.width());
+            gathered.heights.push(r.height());
+            if gathered.outlines.len() < args.per_slot {
+                gathered.outlines.push(in_unit_box(&outline));
             }
         }
     }
-    if by_slot.iter().all(Vec::is_empty) {
+    if by_slot.iter().all(BTreeMap::is_empty) {
         anyhow::bail!(
             "the split {:?} of {} has no panels",
             args.split,
@@ -135,17 +146,26 @@ pub fn run(args: Args) -> Result<ExitCode> {
         ),
         slots: by_slot
             .iter()
-            .zip(&sizes)
-            .map(|(outlines, (widths, heights))| {
-                Some(TypicalPanel {
-                    outline: medoid(outlines)?,
-                    size_cm: Size::new(median(widths)?, median(heights)?),
-                })
+            .map(|types| {
+                types
+                    .iter()
+                    .filter_map(|(garment_type, g)| {
+                        Some(TypicalPanel {
+                            garment_type: garment_type.clone(),
+                            outline: medoid(&g.outlines)?,
+                            size_cm: Size::new(median(&g.widths)?, median(&g.heights)?),
+                        })
+                    })
+                    .collect()
             })
             .collect(),
     };
-    for (slot, outlines) in by_slot.iter().enumerate() {
-        println!("slot {slot:2}: the medoid of {} outlines", outlines.len());
+    for (slot, types) in by_slot.iter().enumerate() {
+        let counts: Vec<String> = types
+            .iter()
+            .map(|(t, g)| format!("{t} {}", g.widths.len()))
+            .collect();
+        println!("slot {slot:2}: {}", counts.join(", "));
     }
     fs::write(&args.out, outlines.to_json())
         .with_context(|| format!("writing {}", args.out.display()))?;
