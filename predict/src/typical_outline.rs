@@ -168,13 +168,26 @@ pub fn apply_typical_outlines(
         if shown.get(slot).copied().unwrap_or(true) || sketched {
             continue;
         }
-        let panel = &predicted.pattern.panels[&name];
-        let centre = points_bounds(&panel.flatten(0.05)).center();
         let Some(typical) = outlines.nearest(slot, &active) else {
             continue;
         };
+        // The guess first stretched over the typical box, so that the fit turns the outline
+        // to match like with like (a sleeve's armhole with the typical one's).
+        let mut panel = predicted.pattern.panels[&name].clone();
+        let r = points_bounds(&panel.flatten(0.05));
+        let centre = r.center();
+        let (sx, sy) = (
+            typical.size_cm.width / r.width().max(1e-9),
+            typical.size_cm.height / r.height().max(1e-9),
+        );
+        for v in &mut panel.vertices {
+            *v = Point::new(
+                centre.x + (v.x - centre.x) * sx,
+                centre.y + (v.y - centre.y) * sy,
+            );
+        }
         let silhouette = typical.placed(centre);
-        match fit_as_drawn(panel, &silhouette) {
+        match fit_as_drawn(&panel, &silhouette) {
             Ok(fitted) => {
                 predicted.pattern.panels.insert(name.clone(), fitted);
                 notes.push(format!(
