@@ -69,7 +69,9 @@ fn in_unit_box(points: &[Point]) -> Vec<Point> {
         .collect()
 }
 
-/// The cells of the unit box's grid that `outline` covers, one bit each.
+/// The cells of the unit box's grid that `outline` covers, one bit each. The medoid compares
+/// every pair of a group's outlines, so each is rasterized once here rather than per pair as
+/// `pattern::sketch_fit::shape_iou` does (200 outlines: 20,000 pairs).
 fn covered_cells(outline: &[Point]) -> Vec<u64> {
     let mut bits = vec![0u64; (GRID * GRID).div_ceil(64)];
     for row in 0..GRID {
