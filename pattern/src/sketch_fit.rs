@@ -43,6 +43,13 @@ pub enum SketchFitError {
     /// The fitted outline would cross itself (the sketch crosses itself, or folds where the
     /// panel's corners fall).
     CrossesItself,
+    /// An outline with known corners has another number of them than the panel has edges.
+    OtherCorners {
+        /// The panel's edges.
+        edges: usize,
+        /// The outline's corners.
+        corners: usize,
+    },
 }
 
 impl std::fmt::Display for SketchFitError {
@@ -52,6 +59,10 @@ impl std::fmt::Display for SketchFitError {
             SketchFitError::CrossesItself => write!(
                 f,
                 "the panel drawn along the sketch would cross itself: draw one closed outline"
+            ),
+            SketchFitError::OtherCorners { edges, corners } => write!(
+                f,
+                "the outline has {corners} corners and the panel {edges} edges"
             ),
         }
     }
@@ -77,6 +88,55 @@ pub fn fit_to_silhouette(panel: &Panel, silhouette: &[Point]) -> Result<Panel, S
 /// and placement in 3D.
 pub fn fit_as_drawn(panel: &Panel, silhouette: &[Point]) -> Result<Panel, SketchFitError> {
     fit_in_place(panel, usable_points(silhouette)?)
+}
+
+/// `panel` drawn along `outline` as it lies (cm, in the panel's frame), an outline whose
+/// corners are known (`corners`: the index in `outline` where each of its edges starts, in loop
+/// order): each of the panel's edges runs from one of those corners to the next, with the same
+/// vertices, edges and placement in 3D. The panel's corners go to the outline's in the cyclic
+/// order that puts them nearest where they are (the least sum of squared distances), each edge
+/// follows its piece of outline as [`fit_as_drawn`]'s do. Refused when the counts differ or the
+/// loops run opposite ways.
+pub fn fit_to_corners(
+    panel: &Panel,
+    outline: &[Point],
+    corners: &[usize],
+) -> Result<Panel, SketchFitError> {
+    let n = panel.edges.len();
+    if corners.len() != n || corners.iter().any(|&c| c >= outline.len()) {
+        return Err(SketchFitError::OtherCorners {
+            edges: n,
+            corners: corners.len(),
+        });
+    }
+    if n < 3 || polygon_signed_area(outline).signum() != panel.signed_area().signum() {
+        return Err(SketchFitError::TooSmall);
+    }
+    let starts: Vec<Point> = panel
+        .edges
+        .iter()
+        .map(|e| panel.vertices[e.start()])
+        .collect();
+    let misfit = |shift: usize| -> f64 {
+        (0..n)
+            .map(|i| starts[i].distance_squared(outline[corners[(i + shift) % n]]))
+            .sum()
+    };
+    let shift = (0..n)
+        .min_by(|&a, &b| misfit(a).total_cmp(&misfit(b)))
+        .unwrap_or(0);
+    let mut fitted = panel.clone();
+    for i in 0..n {
+        let (from, to) = (corners[(i + shift) % n], corners[(i + shift + 1) % n]);
+        let piece = OpenPolyline::between(outline, from, to);
+        fitted.vertices[panel.edges[i].start()] = outline[from];
+        fitted.edges[i].curve = curve_along(|t| piece.at(t));
+    }
+    let flat = fitted.flatten(0.05);
+    if polygon_self_intersects(&flat) || polygon_signed_area(&flat).abs() < 1e-9 {
+        return Err(SketchFitError::CrossesItself);
+    }
+    Ok(fitted)
 }
 
 /// The finite, distinct points of a silhouette, refused when they enclose no area.
@@ -247,6 +307,48 @@ fn panel_loop_by_length(panel: &Panel) -> (Vec<Point>, Vec<f64>) {
     (samples, shares)
 }
 
+/// An open polyline read by the share of its length.
+struct OpenPolyline {
+    points: Vec<Point>,
+    /// The length walked to each point, from the first.
+    walked: Vec<f64>,
+}
+
+impl OpenPolyline {
+    /// The piece of the closed loop `points` from index `from` round to index `to` (the whole
+    /// loop when they are equal).
+    fn between(points: &[Point], from: usize, to: usize) -> OpenPolyline {
+        let n = points.len();
+        let steps = match (to + n - from) % n {
+            0 => n,
+            k => k,
+        };
+        let points: Vec<Point> = (0..=steps).map(|k| points[(from + k) % n]).collect();
+        let mut walked = vec![0.0];
+        for pair in points.windows(2) {
+            walked.push(walked[walked.len() - 1] + pair[0].distance(pair[1]));
+        }
+        OpenPolyline { points, walked }
+    }
+
+    /// The point at share `t` (0 to 1) of the length.
+    fn at(&self, t: f64) -> Point {
+        let whole = self.walked[self.walked.len() - 1];
+        let target = t.clamp(0.0, 1.0) * whole;
+        let k = self
+            .walked
+            .partition_point(|&w| w < target)
+            .clamp(1, self.points.len() - 1);
+        let (w0, w1) = (self.walked[k - 1], self.walked[k]);
+        let u = if w1 - w0 > 1e-12 {
+            (target - w0) / (w1 - w0)
+        } else {
+            0.0
+        };
+        self.points[k - 1].lerp(self.points[k], u)
+    }
+}
+
 /// A closed polyline read by the share of its length.
 struct LoopByLength {
     points: Vec<Point>,
@@ -341,6 +443,45 @@ mod tests {
         let r = fitted.bounding_box();
         assert!((r.height() - 60.0).abs() < 0.5, "{r:?}");
         assert!(fitted.edges.iter().all(|e| e.curve == Curve::Straight));
+    }
+
+    #[test]
+    fn an_outline_with_known_corners_puts_each_corner_on_the_nearest_one_and_bends_an_edge_along_its_arc()
+     {
+        // A 40 × 60 rectangle from the origin; the outline: a 30 × 50 box whose top bulges
+        // (a half circle of radius 15 sampled in 12 steps), counter-clockwise from its top right
+        // corner, so the panel's first corner goes to the outline's second.
+        let mut outline = vec![Point::new(35.0, 55.0)];
+        outline.extend((1..12).map(|k| {
+            let a = std::f64::consts::PI * k as f64 / 12.0;
+            Point::new(20.0 + 15.0 * a.cos(), 55.0 + 15.0 * a.sin())
+        }));
+        outline.extend([
+            Point::new(5.0, 55.0),
+            Point::new(5.0, 5.0),
+            Point::new(35.0, 5.0),
+        ]);
+        let corners = [0, 12, 13, 14];
+        let panel = Panel::rectangle(40.0, 60.0);
+        let fitted = fit_to_corners(&panel, &outline, &corners).unwrap();
+        let at = |v: usize| fitted.vertices[v];
+        assert_eq!(
+            [at(0), at(1), at(2), at(3)],
+            [(5.0, 5.0), (35.0, 5.0), (35.0, 55.0), (5.0, 55.0)].map(|(x, y)| Point::new(x, y))
+        );
+        assert_eq!(fitted.edges[0].curve, Curve::Straight);
+        assert!(matches!(fitted.edges[2].curve, Curve::Cubic { .. }));
+        // The top edge's middle on the arc's top, 15 cm above the corners.
+        let top = crate::geometry::flatten_path(&fitted.edge_path(2), 0.01);
+        let highest = top.iter().map(|p| p.y).fold(f64::MIN, f64::max);
+        assert!((highest - 70.0).abs() < 0.5, "{highest}");
+        assert_eq!(
+            fit_to_corners(&panel, &outline, &[0, 12, 13]),
+            Err(SketchFitError::OtherCorners {
+                edges: 4,
+                corners: 3
+            })
+        );
     }
 
     #[test]

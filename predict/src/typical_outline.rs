@@ -9,9 +9,12 @@
 //! The file `typical_outlines.json` (written by `tailor typical`) is
 //! `{"source": TEXT, "slots": [[PANEL, ...], ...]}`, one list per class slot in slot order, a
 //! PANEL for each garment type of the training set that has the slot. A PANEL is
-//! `{"type": NAME, "outline": [[x, y], ...], "size_cm": [width, height]}`: the outline a closed
-//! loop in the slot's own panel frame (y up, as the templates draw it), scaled into the unit box
-//! centred on the origin (-0.5 to 0.5 along each axis), and the size of the box it is drawn in.
+//! `{"type": NAME, "outline": [[x, y], ...], "corners": [k, ...], "size_cm": [width, height]}`:
+//! the outline a closed loop in the slot's own panel frame (y up, as the templates draw it,
+//! counter-clockwise), scaled into the unit box centred on the origin (-0.5 to 0.5 along each
+//! axis); `corners` the index in `outline` where each of the panel's edges starts, in loop order
+//! (optional: without it the outline's corners are found as a sketch's are); and the size of the
+//! box it is drawn in.
 
 use std::sync::OnceLock;
 
@@ -20,7 +23,7 @@ use kurbo::{Point, Size};
 use pattern::classes::mirror_slot_pairs;
 use pattern::garment_sets::template_slot_set;
 use pattern::geometry::points_bounds;
-use pattern::sketch_fit::fit_as_drawn;
+use pattern::sketch_fit::{fit_as_drawn, fit_to_corners};
 use pattern::true_seams;
 use serde_json::{Value, json};
 
@@ -33,6 +36,9 @@ pub struct TypicalPanel {
     pub garment_type: String,
     /// Its outline in the unit box.
     pub outline: Vec<Point>,
+    /// The index in `outline` where each of its edges starts, in loop order (empty when not
+    /// known).
+    pub corners: Vec<usize>,
     /// The size (cm) of the box it is drawn in.
     pub size_cm: Size,
 }
@@ -101,6 +107,7 @@ impl TypicalOutlines {
                         .iter()
                         .map(|p| [round(p.x), round(p.y)])
                         .collect::<Vec<_>>(),
+                    "corners": panel.corners,
                     "size_cm": [round(panel.size_cm.width), round(panel.size_cm.height)],
                 })).collect::<Vec<_>>())
                 })
@@ -143,9 +150,24 @@ fn read_panel(panel: &Value) -> Result<TypicalPanel, String> {
         .map(|p| pair(p).map(|(x, y)| Point::new(x, y)))
         .collect::<Result<Vec<Point>, String>>()?;
     let (width, height) = pair(&panel["size_cm"])?;
+    let corners = match &panel["corners"] {
+        Value::Null => Vec::new(),
+        list => list
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|k| {
+                k.as_u64()
+                    .map(|k| k as usize)
+                    .filter(|&k| k < outline.len())
+                    .ok_or_else(|| format!("not a corner of the outline: {k}"))
+            })
+            .collect::<Result<Vec<usize>, String>>()?,
+    };
     Ok(TypicalPanel {
         garment_type: panel["type"].as_str().unwrap_or_default().to_string(),
         outline,
+        corners,
         size_cm: Size::new(width, height),
     })
 }
@@ -187,7 +209,14 @@ pub fn apply_typical_outlines(
             );
         }
         let silhouette = typical.placed(centre);
-        match fit_as_drawn(&panel, &silhouette) {
+        // Along the typical panel's own corners where it has as many as the panel has edges
+        // (edge loops start at the same corner in both: the lower left), else as a sketch.
+        let fitted = if typical.corners.len() == panel.edges.len() {
+            fit_to_corners(&panel, &silhouette, &typical.corners)
+        } else {
+            fit_as_drawn(&panel, &silhouette)
+        };
+        match fitted {
             Ok(fitted) => {
                 predicted.pattern.panels.insert(name.clone(), fitted);
                 notes.push(format!(
@@ -209,11 +238,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_bundled_outlines_read_and_round_trip_with_one_per_slot() {
+    fn the_bundled_outlines_read_and_round_trip_with_one_per_slot_and_their_corners() {
         let bundled = TypicalOutlines::bundled();
         assert_eq!(bundled.slots.len(), model::SLOT_COUNT);
         assert!(bundled.slots.iter().all(|panels| !panels.is_empty()));
         assert!(bundled.slots.iter().flatten().all(|p| p.outline.len() >= 3));
+        // Every outline with its corners, in loop order from the first point.
+        assert!(bundled.slots.iter().flatten().all(|p| p.corners.len() >= 3
+            && p.corners[0] == 0
+            && p.corners.windows(2).all(|w| w[0] < w[1])));
         let again = TypicalOutlines::from_json(&bundled.to_json()).unwrap();
         assert_eq!(&again, bundled);
     }
@@ -229,6 +262,7 @@ mod tests {
         let panel = TypicalPanel {
             garment_type: "tee".into(),
             outline: square,
+            corners: vec![0, 1, 2, 3],
             size_cm: Size::new(40.0, 60.0),
         };
         let placed = panel.placed(Point::new(30.0, 30.0));
@@ -241,6 +275,7 @@ mod tests {
         let of = |garment_type: &str, width: f64| TypicalPanel {
             garment_type: garment_type.into(),
             outline: Vec::new(),
+            corners: Vec::new(),
             size_cm: Size::new(width, 1.0),
         };
         let outlines = TypicalOutlines {

@@ -4,7 +4,8 @@
 //! `typical_outline` module). A slot's typical outline in a type is its medoid: of the type's
 //! first N outlines of the slot in the split, each scaled into the unit box, the one whose mean
 //! IoU with the others is highest (a real panel's outline, which an average of outlines with
-//! different corners is not); its typical size is the median width and height of all of them.
+//! different corners is not), kept with its corners; its typical size is the median width and
+//! height of all of them.
 
 use std::collections::BTreeMap;
 use std::fs;
@@ -14,6 +15,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use kurbo::Point;
 use kurbo::Size;
+use pattern::Panel;
 use pattern::classes::PANEL_CLASS_COUNT;
 use pattern::geometry::{points_bounds, polygon_contains};
 use predict::{TypicalOutlines, TypicalPanel};
@@ -44,6 +46,8 @@ pub struct Args {
 struct Gathered {
     /// The first outlines, in the unit box.
     outlines: Vec<Vec<Point>>,
+    /// Each outline's corners: the index where each of its panel's edges starts.
+    corners: Vec<Vec<usize>>,
     /// Every panel's width and height (cm).
     widths: Vec<f64>,
     heights: Vec<f64>,
@@ -100,14 +104,33 @@ fn cells_iou(a: &[u64], b: &[u64]) -> f64 {
     }
 }
 
-/// The outline whose mean IoU with the others is highest.
-fn medoid(outlines: &[Vec<Point>]) -> Option<Vec<Point>> {
+/// The index in `outline` (`panel` flattened) where each of the panel's edges starts, in loop
+/// order: the flattening passes through every corner, from the first.
+fn corner_indices(panel: &Panel, outline: &[Point]) -> Vec<usize> {
+    let mut from = 0;
+    panel
+        .edges
+        .iter()
+        .filter_map(|edge| {
+            let corner = panel.vertices[edge.start()];
+            let k = from
+                + outline[from..]
+                    .iter()
+                    .position(|p| p.distance(corner) < 1e-9)?;
+            from = k + 1;
+            Some(k)
+        })
+        .collect()
+}
+
+/// The index of the outline whose mean IoU with the others is highest.
+fn medoid(outlines: &[Vec<Point>]) -> Option<usize> {
     let cells: Vec<Vec<u64>> = outlines.iter().map(|o| covered_cells(o)).collect();
     let score = |i: usize| -> f64 { cells.iter().map(|c| cells_iou(&cells[i], c)).sum() };
     (0..outlines.len())
         .map(|i| (i, score(i)))
         .max_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(i, _)| outlines[i].clone())
+        .map(|(i, _)| i)
 }
 
 /// Runs the command.
@@ -126,6 +149,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             gathered.widths.push(r.width());
             gathered.heights.push(r.height());
             if gathered.outlines.len() < args.per_slot {
+                gathered.corners.push(corner_indices(&panel, &outline));
                 gathered.outlines.push(in_unit_box(&outline));
             }
         }
@@ -152,9 +176,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 types
                     .iter()
                     .filter_map(|(garment_type, g)| {
+                        let m = medoid(&g.outlines)?;
                         Some(TypicalPanel {
                             garment_type: garment_type.clone(),
-                            outline: medoid(&g.outlines)?,
+                            outline: g.outlines[m].clone(),
+                            corners: g.corners[m].clone(),
                             size_cm: Size::new(median(&g.widths)?, median(&g.heights)?),
                         })
                     })
@@ -208,11 +234,28 @@ mod tests {
             .map(|o| in_unit_box(o))
             .collect();
         let chosen = medoid(&outlines).unwrap();
-        assert_eq!(chosen, outlines[1]);
+        assert_eq!(outlines[chosen], outlines[1]);
         let full = covered_cells(&in_unit_box(&square(3.0)));
         let half = covered_cells(&outlines[0]);
         let iou = cells_iou(&full, &half);
         // The triangle covers the cells below the diagonal: about half.
         assert!((iou - 0.5).abs() < 0.03, "{iou}");
+    }
+
+    #[test]
+    fn a_flattened_panel_s_corners_are_found_past_the_points_of_its_curved_edge() {
+        // A 40 cm square whose second edge bows out: its flattening puts points between the
+        // second and third corners.
+        let mut panel = Panel::polygon(square(40.0));
+        panel.edges[1].curve = pattern::Curve::Quadratic {
+            control: Point::new(0.5, 0.3),
+        };
+        let outline = panel.flatten(FLATTEN_CM);
+        let corners = corner_indices(&panel, &outline);
+        assert_eq!(corners.len(), 4);
+        assert!(corners[2] > corners[1] + 1, "{corners:?}");
+        for (corner, vertex) in corners.iter().zip(square(40.0)) {
+            assert_eq!(outline[*corner], vertex);
+        }
     }
 }
