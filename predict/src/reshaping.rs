@@ -283,8 +283,9 @@ pub fn reshaped_part_of(slot: usize) -> Option<ReshapedPart> {
 }
 
 /// The direction in panel `name`'s frame from its top to its hem: down for skirts, legs and
-/// bodices; for a sleeve from its armhole (its edges sewn to the bodice) to its cuff, or, when no
-/// edge is sewn to the bodice, along its longest extent away from the body's middle.
+/// bodices; for a sleeve from its armhole (its edges sewn to the bodice) to its cuff, along the
+/// frame's axis nearest the way away from the armhole, or, when no edge is sewn to the bodice,
+/// along its longest extent away from the body's middle.
 fn length_direction(
     pattern: &Pattern,
     panel_slots: &[(String, usize)],
@@ -301,7 +302,13 @@ fn length_direction(
             .any(|(n, slot)| n == other && part_slots(ReshapedPart::Bodice).contains(slot))
     };
     if let Some(along) = away_from_sewn_edges(pattern, name, on_bodice) {
-        return Some(along);
+        // Sleeves are drawn on the grain, their length along an axis of the panel's frame; the
+        // perpendicular from a slanted sleeve cap leans off it (10° on the typical tee sleeve).
+        return Some(if along.x.abs() >= along.y.abs() {
+            Vec2::new(along.x.signum(), 0.0)
+        } else {
+            Vec2::new(0.0, along.y.signum())
+        });
     }
     let axis = longest_direction(panel);
     let centre = panel.point_3d(Point::ZERO);

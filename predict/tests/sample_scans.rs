@@ -326,15 +326,6 @@ fn sleeve_lengths(predicted: &PredictedPattern) -> Vec<f64> {
         .collect()
 }
 
-/// Each sleeve panel's extent along its longest direction (cm): round the arm for the tee's
-/// short, wide sleeves.
-fn sleeve_widths(predicted: &PredictedPattern) -> Vec<f64> {
-    panels_in(predicted, 3..=6)
-        .iter()
-        .map(|p| pattern::reshape::Span::of(p, pattern::reshape::longest_direction(p)).length())
-        .collect()
-}
-
 #[test]
 fn sleeves_10_cm_longer_are_10_cm_longer_and_a_skirt_15_cm_shorter_is_15_cm_shorter() {
     let predictor = predictor();
@@ -343,13 +334,14 @@ fn sleeves_10_cm_longer_are_10_cm_longer_and_a_skirt_15_cm_shorter_is_15_cm_shor
         let (a, b) = (measure(&tee), measure(&longer));
         a.iter().zip(&b).map(|(a, b)| b - a).collect()
     };
-    let (gained, widened) = (change(sleeve_lengths), change(sleeve_widths));
+    let gained = change(sleeve_lengths);
     assert_eq!(gained.len(), 4);
     assert!(gained.iter().all(|g| (g - 10.0).abs() <= 1.0), "{gained:?}");
-    // The tee's sleeves are wider round the arm than they are long: round the arm they keep
-    // their width, within the 1.4 cm the cuff slides as it moves square to the slanted armhole
+    // The tee's sleeves are wider round the arm than they are long: the cuff keeps its round
     // (taken along the longest side, as before stop 31, they widened by 9.6 cm).
-    assert!(widened.iter().all(|w| w.abs() <= 1.5), "{widened:?}");
+    let sleeves = design::ReshapedPart::Sleeves;
+    let widened = hem_round(&longer, sleeves) - hem_round(&tee, sleeves);
+    assert!(widened.abs() <= 0.5, "the cuff {widened:+.2} cm round");
     let (dress, shorter) = before_and_after(&predictor, "dress", "skirt 15 cm shorter");
     let lost: Vec<f64> = panels_in(&dress, 9..=16)
         .iter()
