@@ -9,7 +9,7 @@ use crate::sketch_encoder::STROKE_STEP;
 pub const SKETCH_STEPS: usize = 32;
 
 /// Points sampled along each (quadratic) edge when an outline is drawn as a polyline.
-const SAMPLES_PER_EDGE: usize = 8;
+pub const SAMPLES_PER_EDGE: usize = 8;
 
 /// The closed polyline of one slot's edge loop: `edges` holds `E × 4` values (`dx, dy, u, v`,
 /// Korosteleva's relative quadratic control: control = start + u·edge + v·left normal) and
@@ -183,7 +183,7 @@ fn finite_points(points: &[[f32; 2]]) -> Vec<[f32; 2]> {
 }
 
 /// `count` points evenly spaced by arc length along the closed polyline `points`.
-fn resample_closed(points: &[[f32; 2]], count: usize) -> Vec<[f32; 2]> {
+pub fn resample_closed(points: &[[f32; 2]], count: usize) -> Vec<[f32; 2]> {
     let n = points.len();
     let segment = |i: usize| {
         let (a, b) = (points[i], points[(i + 1) % n]);

@@ -8,6 +8,7 @@ mod loss_plot;
 mod peak_memory;
 mod predictor_weights;
 mod template_mean;
+mod variant;
 
 use std::process::ExitCode;
 

@@ -15,6 +15,12 @@
 //! - `sketch`: every panel the target has sketched from its own outline, jittered as people draw,
 //!   over the pad's guide at the target panel's size give or take 10%.
 //!
+//! - `sketch_variant` (a table of its own): the source's design with one panel drawn
+//!   differently (the parameters acting on it drawn again, [`variant_of`]), that panel sketched
+//!   from the variant's outline on the source's scan, as above; scored against the variant's
+//!   pattern: the sketched panel's shape IoU and fidelity, and the Panel L2 (centred, cm) of the
+//!   panels not sketched, those the variant leaves as they were apart from those it changes too.
+//!
 //! Per result, against the target's true panels: the shape IoU of each panel both have (outlines
 //! centred, in cm: [`centred_shape_iou`]), the target's slots the result lacks and the slots it
 //! has that the target does not, reported apart from shape; and the paper's reading, the IoU
@@ -32,8 +38,12 @@ use design::garment_types::GARMENT_NAMES;
 use design::{Instruction, ReshapedPart, Sketch, SketchFrame, SlotState, interpret};
 use futures_executor::block_on;
 use indicatif::ProgressBar;
+use model::sketch_strokes::{
+    SAMPLES_PER_EDGE, jitter_polyline, resample_closed, strokes_from_polyline,
+};
+use pattern::classes::{CLASS_SLOTS, mirror_slot_pairs};
 use pattern::geometry::points_bounds;
-use pattern::metrics::centred_shape_iou;
+use pattern::metrics::{centred_shape_iou, panel_l2};
 use pattern::sketch_fit::{silhouette_iou, silhouette_of_steps};
 use pattern::templates::UNSEEN_TYPES;
 use pattern::{Panel, Pattern};
@@ -51,6 +61,7 @@ use super::eval::{TestItem, read_item};
 use crate::drape_back::median;
 use crate::evaluation::TruthPanel;
 use crate::predictor_weights::load_predictor;
+use crate::variant::variant_of;
 
 /// Arguments of `tailor transfers`.
 #[derive(clap::Args)]
@@ -247,6 +258,155 @@ fn sketch_instruction(target: &TestItem, rng: &mut ChaCha8Rng) -> Instruction {
     instruction
 }
 
+/// One sketch of a variant panel on its own garment's scan, against the variant.
+#[derive(Clone, Debug, Default)]
+struct VariantScore {
+    /// The sketched panel's shape IoU with the variant's, before and after the sketch.
+    sketched_iou: [f64; 2],
+    /// The sketched panel's IoU with its sketch.
+    fidelity: f64,
+    /// Panel L2 (cm) of each panel not sketched that the variant leaves as it was, before and
+    /// after.
+    kept_l2: Vec<[f64; 2]>,
+    /// The same for the panels the variant changes too (the sketched panel's partners).
+    changed_l2: Vec<[f64; 2]>,
+}
+
+/// Pair `pair`'s variant sketch: one of `source`'s panels (drawn by the pair's seed) drawn
+/// differently ([`variant_of`]) and sketched on the source's scan as [`sketch_instruction`]
+/// draws, jittered, at the variant panel's size give or take [`DRAWN_SIZE_ERROR`]. `None` when
+/// no variant is drawn.
+fn sketch_variant(
+    predictor: &PatternPredictor,
+    pair: usize,
+    source: &TestItem,
+) -> Result<Option<VariantScore>> {
+    let mut rng = ChaCha8Rng::seed_from_u64((pair as u64) | (2 << 32));
+    if source.truth.is_empty() {
+        return Ok(None);
+    }
+    let chosen = &source.truth[rng.next_u64() as usize % source.truth.len()];
+    let Some(variant) = variant_of(
+        &source.truth_pattern,
+        &source.garment_type,
+        &chosen.name,
+        &may_follow(source, chosen),
+        &mut rng,
+    ) else {
+        return Ok(None);
+    };
+    let drawn = &variant.pattern.panels[&chosen.name];
+    let r = points_bounds(&drawn.flatten(0.05));
+    let centre = r.center();
+    let outline: Vec<[f32; 2]> = drawn
+        .flatten(0.05)
+        .iter()
+        .map(|p| [(p.x - centre.x) as f32, (p.y - centre.y) as f32])
+        .collect();
+    let outline = resample_closed(&outline, SAMPLES_PER_EDGE * drawn.edges.len());
+    let mut random = || uniform(&mut rng);
+    let Some(steps) = strokes_from_polyline(&jitter_polyline(&outline, &mut random)) else {
+        return Ok(None);
+    };
+    let by_eye = 1.0 + DRAWN_SIZE_ERROR * (2.0 * f64::from(uniform(&mut rng)) - 1.0);
+    let sketch = Sketch {
+        steps,
+        frame: Some(SketchFrame {
+            centre_cm: [0.0, 0.0],
+            extent_cm: (r.width().max(r.height()) * by_eye) as f32,
+        }),
+    };
+    let (scan, before) = block_on(predictor.predict_cloud(&source.cloud, no_pause))?;
+    let instruction = Instruction::from_active(&before.active_slots())
+        .with_slot(chosen.slot, SlotState::Sketch(sketch.clone()));
+    let after = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
+    let (ours_before, ours_after): (BTreeMap<usize, &Panel>, BTreeMap<usize, &Panel>) = (
+        panels_by_slot(&before).collect(),
+        panels_by_slot(&after).collect(),
+    );
+    let mut score = VariantScore::default();
+    for t in &source.truth {
+        let Some(truth) = variant.pattern.panels.get(&t.name) else {
+            continue;
+        };
+        let (Some(b), Some(a)) = (ours_before.get(&t.slot), ours_after.get(&t.slot)) else {
+            continue;
+        };
+        if t.slot == chosen.slot {
+            score.sketched_iou = [centred_shape_iou(b, truth), centred_shape_iou(a, truth)];
+            score.fidelity = silhouette_iou(a, &silhouette_of_steps(&sketch.steps));
+        } else if variant.changed.contains(&t.name) {
+            score
+                .changed_l2
+                .push([panel_l2(b, truth), panel_l2(a, truth)]);
+        } else {
+            score.kept_l2.push([panel_l2(b, truth), panel_l2(a, truth)]);
+        }
+    }
+    Ok(Some(score))
+}
+
+/// The panels of `source` allowed to change with its panel `chosen` in a variant: its
+/// counterpart on the other side (the app mirrors it after a sketch) and the panels sewn to
+/// either (whose seams follow).
+fn may_follow(source: &TestItem, chosen: &TruthPanel) -> Vec<String> {
+    let key = |slot: usize| CLASS_SLOTS.get(slot).map(|(k, _)| *k);
+    let mirror_key = mirror_slot_pairs()
+        .into_iter()
+        .find_map(|(l, r)| match key(chosen.slot) {
+            Some(k) if k == l => Some(r),
+            Some(k) if k == r => Some(l),
+            _ => None,
+        });
+    let mut names: Vec<String> = source
+        .truth
+        .iter()
+        .filter(|t| mirror_key.is_some() && key(t.slot) == mirror_key)
+        .map(|t| t.name.clone())
+        .collect();
+    let sides: Vec<String> = std::iter::once(chosen.name.clone())
+        .chain(names.clone())
+        .collect();
+    for stitch in &source.truth_pattern.stitches {
+        let [a, b] = &stitch.sides;
+        for (one, other) in [(a, b), (b, a)] {
+            if sides.contains(&one.panel) && !names.contains(&other.panel) {
+                names.push(other.panel.clone());
+            }
+        }
+    }
+    names.retain(|n| *n != chosen.name);
+    names
+}
+
+/// The variant sketches' table: the sketched panel's shape IoU before and after, its fidelity,
+/// and the mean Panel L2 (cm) of the panels not sketched, before and after.
+fn variant_row(scores: &[VariantScore], skipped: usize) -> Value {
+    let mean = |values: &[f64]| values.iter().sum::<f64>() / values.len().max(1) as f64;
+    let column = |pick: fn(&VariantScore) -> f64| -> Vec<f64> { scores.iter().map(pick).collect() };
+    let l2 = |pick: fn(&VariantScore) -> &Vec<[f64; 2]>, k: usize| -> Vec<f64> {
+        scores
+            .iter()
+            .flat_map(|s| pick(s).iter().map(move |v| v[k]))
+            .collect()
+    };
+    let fidelity = column(|s| s.fidelity);
+    json!({
+        "pairs": scores.len(),
+        "no_variant": skipped,
+        "sketched_shape_iou_before": mean(&column(|s| s.sketched_iou[0])),
+        "sketched_shape_iou_after": mean(&column(|s| s.sketched_iou[1])),
+        "sketch_fidelity_median": median(&fidelity),
+        "sketch_fidelity_mean": mean(&fidelity),
+        "kept_panels": l2(|s| &s.kept_l2, 0).len(),
+        "kept_panel_l2_before_cm": mean(&l2(|s| &s.kept_l2, 0)),
+        "kept_panel_l2_after_cm": mean(&l2(|s| &s.kept_l2, 1)),
+        "changed_panels": l2(|s| &s.changed_l2, 0).len(),
+        "changed_panel_l2_before_cm": mean(&l2(|s| &s.changed_l2, 0)),
+        "changed_panel_l2_after_cm": mean(&l2(|s| &s.changed_l2, 1)),
+    })
+}
+
 /// The results of pair number `pair`, in [`MODES`]' order: before, and after each way of
 /// personalizing.
 fn transfer(
@@ -393,9 +553,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
     }
     let bar = ProgressBar::new(pairs.len() as u64);
     let mut scored: Vec<(bool, [TransferScore; MODES.len()])> = Vec::new();
+    let (mut variants, mut no_variant) = (Vec::new(), 0);
     for (pair, &(source, target)) in pairs.iter().enumerate() {
         let scores = transfer(&predictor, pair, &items[source], &items[target])
             .with_context(|| format!("the pair {source} -> {target}"))?;
+        match sketch_variant(&predictor, pair, &items[source])
+            .with_context(|| format!("the variant sketch of {source}"))?
+        {
+            Some(score) => variants.push(score),
+            None => no_variant += 1,
+        }
         let unseen = UNSEEN_TYPES.contains(&items[target].garment_type.as_str());
         scored.push((unseen, scores));
         bar.inc(1);
@@ -418,10 +585,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
     }
     print_table(&rows);
+    let variant = variant_row(&variants, no_variant);
+    print_variant_row(&variant);
     if let Some(path) = &args.json {
         let table = json!({
             "splits": args.splits, "garments": items.len(), "pairs": pairs.len(),
-            "scan_like": args.scan_like, "rows": rows,
+            "scan_like": args.scan_like, "rows": rows, "sketch_variant": variant,
         });
         fs::write(path, serde_json::to_string_pretty(&table)?)
             .with_context(|| format!("writing {}", path.display()))?;
@@ -453,11 +622,63 @@ fn print_table(rows: &serde_json::Map<String, Value>) {
     }
 }
 
+fn print_variant_row(row: &Value) {
+    let f = |k: &str| row[k].as_f64().unwrap_or(f64::NAN);
+    println!(
+        "sketch_variant: {} pairs ({} without a variant); sketched panel shape IoU {:.3} -> {:.3}, \
+         fidelity median {:.3}; Panel L2 of the {} panels not sketched that the variant keeps \
+         {:.2} -> {:.2} cm, of the {} it changes too {:.2} -> {:.2} cm",
+        row["pairs"],
+        row["no_variant"],
+        f("sketched_shape_iou_before"),
+        f("sketched_shape_iou_after"),
+        f("sketch_fidelity_median"),
+        row["kept_panels"],
+        f("kept_panel_l2_before_cm"),
+        f("kept_panel_l2_after_cm"),
+        row["changed_panels"],
+        f("changed_panel_l2_before_cm"),
+        f("changed_panel_l2_after_cm"),
+    );
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use pattern::garment_sets::template_slot_set;
     use pattern::templates::GARMENT_TYPES;
+
+    #[test]
+    fn a_sleeve_s_variant_may_change_its_counterpart_and_the_panels_sewn_to_either() {
+        let pattern =
+            pattern::sampling::sample(&pattern::templates::template("tee").unwrap(), 5).unwrap();
+        let truth: Vec<TruthPanel> = pattern
+            .panels
+            .iter()
+            .map(|(name, panel)| TruthPanel {
+                name: name.clone(),
+                slot: pattern::classes::class_slot("tee", name).unwrap(),
+                panel: panel.clone(),
+            })
+            .collect();
+        let tee = TestItem {
+            garment_type: "tee".into(),
+            cloud: Vec::new(),
+            truth: truth.clone(),
+            truth_pattern: pattern,
+            presence: Vec::new(),
+            stitches: Vec::new(),
+            sketches: Vec::new(),
+        };
+        let sleeve = truth.iter().find(|t| t.name == "lfsleeve").unwrap();
+        let mut follow = may_follow(&tee, sleeve);
+        follow.sort();
+        assert_eq!(follow, ["front", "lbsleeve", "rbsleeve", "rfsleeve"]);
+        let front = truth.iter().find(|t| t.name == "front").unwrap();
+        let mut follow = may_follow(&tee, front);
+        follow.sort();
+        assert_eq!(follow, ["back", "lfsleeve", "rfsleeve"]);
+    }
 
     #[test]
     fn every_garment_type_is_asked_for_by_its_everyday_name() {
