@@ -137,4 +137,14 @@ fn transfers_switch_the_slots_by_name_and_draw_each_sketched_panel_along_its_ske
     assert!(fidelity >= 0.85, "{sketch}");
     let shape = sketch["shape_iou"].as_f64().unwrap();
     assert!(shape > 0.0 && shape <= 1.0, "{sketch}");
+    // One panel of each source's own design drawn differently and sketched: it moves towards
+    // the variant and follows its sketch.
+    let variant = &table["sketch_variant"];
+    assert!(variant["pairs"].as_u64().unwrap() >= 1, "{variant}");
+    let iou = |k: &str| variant[k].as_f64().unwrap();
+    assert!(
+        iou("sketched_shape_iou_after") > iou("sketched_shape_iou_before"),
+        "{variant}"
+    );
+    assert!(iou("sketch_fidelity_median") >= 0.85, "{variant}");
 }
