@@ -66,6 +66,27 @@ impl Panel {
         points
     }
 
+    /// [`Panel::flatten`] and the index in it where each edge starts, in loop order: the
+    /// flattening passes through every corner, from the first.
+    pub fn flatten_with_corners(&self, tolerance: f64) -> (Vec<Point>, Vec<usize>) {
+        let points = self.flatten(tolerance);
+        let mut from = 0;
+        let corners = self
+            .edges
+            .iter()
+            .filter_map(|edge| {
+                let corner = self.vertices[edge.start()];
+                let k = from
+                    + points[from..]
+                        .iter()
+                        .position(|p| p.distance(corner) < 1e-9)?;
+                from = k + 1;
+                Some(k)
+            })
+            .collect();
+        (points, corners)
+    }
+
     /// The 3D position (cm) of panel point `p`: R·[x, y, 0] + translation.
     pub fn point_3d(&self, p: Point) -> [f64; 3] {
         let r = euler_xyz_to_matrix(self.rotation);
@@ -207,6 +228,22 @@ mod tests {
         assert!((p.edge_length(0) - 10.0).abs() < 1e-9);
         assert!((p.signed_area() - 100.0).abs() < 1e-9);
         assert_eq!(p.bounding_box(), Rect::new(0.0, 0.0, 10.0, 10.0));
+    }
+
+    #[test]
+    fn a_flattened_panel_s_corners_are_found_past_the_points_of_its_curved_edge() {
+        // A 40 cm square whose second edge bows out: its flattening puts points between the
+        // second and third corners.
+        let mut panel = square(40.0);
+        panel.edges[1].curve = Curve::Quadratic {
+            control: Point::new(0.5, 0.3),
+        };
+        let (outline, corners) = panel.flatten_with_corners(0.1);
+        assert_eq!(corners.len(), 4);
+        assert!(corners[2] > corners[1] + 1, "{corners:?}");
+        for (corner, vertex) in corners.iter().zip(&panel.vertices) {
+            assert_eq!(outline[*corner], *vertex);
+        }
     }
 
     #[test]

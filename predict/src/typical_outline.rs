@@ -20,10 +20,11 @@ use std::sync::OnceLock;
 
 use design::{Instruction, SlotState};
 use kurbo::{Point, Size};
-use pattern::classes::mirror_slot_pairs;
+use pattern::Panel;
+use pattern::classes::{CLASS_SLOTS, mirror_slot_pairs};
 use pattern::garment_sets::template_slot_set;
 use pattern::geometry::points_bounds;
-use pattern::sketch_fit::{fit_as_drawn, fit_to_corners};
+use pattern::sketch_fit::{fit_as_drawn, fit_to_corners, shape_iou};
 use pattern::true_seams;
 use serde_json::{Value, json};
 
@@ -172,11 +173,74 @@ fn read_panel(panel: &Value) -> Result<TypicalPanel, String> {
     })
 }
 
+/// The slot whose panel is the reflection of slot `slot`'s: its left or right counterpart, or
+/// for a jacket's front halves the other half.
+pub fn counterpart_slot(slot: usize) -> Option<usize> {
+    let key = CLASS_SLOTS.get(slot)?.0;
+    let index = |k: &str| CLASS_SLOTS.iter().position(|(other, _)| *other == k);
+    mirror_slot_pairs()
+        .into_iter()
+        .chain([FRONT_HALVES])
+        .find_map(|(left, right)| match key {
+            k if k == left => index(right),
+            k if k == right => index(left),
+            _ => None,
+        })
+}
+
+/// A jacket's left and right front halves (class keys), reflections of each other.
+const FRONT_HALVES: (&str, &str) = ("top_front_left", "top_front");
+
+/// The outline a panel the scan does not show is drawn along: points and corners in the panel's
+/// frame, with the size of their box, and what it is for the note.
+struct Guide {
+    outline: Vec<Point>,
+    corners: Vec<usize>,
+    size_cm: Size,
+    what: String,
+}
+
+/// `panel`'s outline reflected (x negated for `axis` 0, y for 1), centred on the origin, with
+/// its corners.
+fn reflected(panel: &Panel, axis: usize) -> (Vec<Point>, Vec<usize>) {
+    let (points, corners) = panel.flatten_with_corners(0.05);
+    let centre = points_bounds(&points).center();
+    let n = points.len();
+    // Reflected, the loop runs the other way round: read it backwards to keep its sense.
+    let outline = (0..n)
+        .map(|i| {
+            let d = points[n - 1 - i] - centre;
+            match axis {
+                0 => Point::new(-d.x, d.y),
+                _ => Point::new(d.x, -d.y),
+            }
+        })
+        .collect();
+    let mut corners: Vec<usize> = corners.iter().map(|k| n - 1 - k).collect();
+    corners.sort_unstable();
+    (outline, corners)
+}
+
+/// `counterpart`'s outline reflected onto `guess` (both centred on the origin): in whichever
+/// axis gives the shape nearer the guess's, since templates draw some counterparts reflected
+/// left to right in their frames (a jacket's fronts) and some upside down (sleeves).
+fn reflected_onto(counterpart: &Panel, guess: &Panel) -> (Vec<Point>, Vec<usize>) {
+    let guess_outline = guess.flatten(0.05);
+    let [x, y] = [0, 1].map(|axis| reflected(counterpart, axis));
+    if shape_iou(&guess_outline, &y.0) > shape_iou(&guess_outline, &x.0) {
+        y
+    } else {
+        x
+    }
+}
+
 /// Gives each panel of `predicted` whose slot `shown` (the network's vote on the scan) does not
-/// hold, and `instruction` does not sketch, its slot's typical outline at its typical size in
-/// the garment type nearest the prediction's slots ([`TypicalOutlines::nearest`]), centred on
-/// the panel's bounding box (its vertices, edges and placement kept), then trues the seams; one
-/// line per panel says what was done.
+/// hold, and `instruction` does not sketch, the outline of its counterpart reflected where the
+/// scan shows that ([`counterpart_slot`]: a one-sided scan's hidden sleeve is the shown one's
+/// image), else its slot's typical outline at its typical size in the garment type nearest the
+/// prediction's slots ([`TypicalOutlines::nearest`]); centred on the panel's bounding box, its
+/// vertices, edges and placement kept; then trues the seams. One line per panel says what was
+/// done.
 pub fn apply_typical_outlines(
     predicted: &mut PredictedPattern,
     shown: &[bool],
@@ -184,23 +248,49 @@ pub fn apply_typical_outlines(
 ) -> Vec<String> {
     let outlines = TypicalOutlines::bundled();
     let active = predicted.active_slots();
+    let is_shown = |slot: usize| shown.get(slot).copied().unwrap_or(true);
     let mut notes = Vec::new();
     for (name, slot) in predicted.panel_slots.clone() {
         let sketched = matches!(instruction.slots.get(slot), Some(SlotState::Sketch(_)));
-        if shown.get(slot).copied().unwrap_or(true) || sketched {
+        if is_shown(slot) || sketched {
             continue;
         }
-        let Some(typical) = outlines.nearest(slot, &active) else {
+        let counterpart = counterpart_slot(slot)
+            .filter(|&other| shown.get(other).copied().unwrap_or(false))
+            .and_then(|other| predicted.panel_slots.iter().find(|(_, s)| *s == other))
+            .map(|(other, _)| other.clone());
+        let guide = if let Some(other) = counterpart {
+            let (outline, corners) = reflected_onto(
+                &predicted.pattern.panels[&other],
+                &predicted.pattern.panels[&name],
+            );
+            Guide {
+                size_cm: points_bounds(&outline).size(),
+                outline,
+                corners,
+                what: format!("{other}'s outline reflected (the scan shows it, not this one)"),
+            }
+        } else if let Some(typical) = outlines.nearest(slot, &active) {
+            Guide {
+                outline: typical.placed(Point::ZERO),
+                corners: typical.corners.clone(),
+                size_cm: typical.size_cm,
+                what: format!(
+                    "its slot's typical outline and size in a {} (the scan does not show it)",
+                    typical.garment_type
+                ),
+            }
+        } else {
             continue;
         };
-        // The guess first stretched over the typical box, so that the fit turns the outline
-        // to match like with like (a sleeve's armhole with the typical one's).
+        // The guess first stretched over the guide's box, so that the fit turns the outline
+        // to match like with like (a sleeve's armhole with the guide's).
         let mut panel = predicted.pattern.panels[&name].clone();
         let r = points_bounds(&panel.flatten(0.05));
         let centre = r.center();
         let (sx, sy) = (
-            typical.size_cm.width / r.width().max(1e-9),
-            typical.size_cm.height / r.height().max(1e-9),
+            guide.size_cm.width / r.width().max(1e-9),
+            guide.size_cm.height / r.height().max(1e-9),
         );
         for v in &mut panel.vertices {
             *v = Point::new(
@@ -208,21 +298,18 @@ pub fn apply_typical_outlines(
                 centre.y + (v.y - centre.y) * sy,
             );
         }
-        let silhouette = typical.placed(centre);
-        // Along the typical panel's own corners where it has as many as the panel has edges
-        // (edge loops start at the same corner in both: the lower left), else as a sketch.
-        let fitted = if typical.corners.len() == panel.edges.len() {
-            fit_to_corners(&panel, &silhouette, &typical.corners)
+        let silhouette: Vec<Point> = guide.outline.iter().map(|p| centre + p.to_vec2()).collect();
+        // Along the guide's own corners where it has as many as the panel has edges (edge
+        // loops start at the same corner in both: the lower left), else as a sketch.
+        let fitted = if guide.corners.len() == panel.edges.len() {
+            fit_to_corners(&panel, &silhouette, &guide.corners)
         } else {
             fit_as_drawn(&panel, &silhouette)
         };
         match fitted {
             Ok(fitted) => {
                 predicted.pattern.panels.insert(name.clone(), fitted);
-                notes.push(format!(
-                    "{name}: its slot's typical outline and size in a {} (the scan does not show it)",
-                    typical.garment_type
-                ));
+                notes.push(format!("{name}: {}", guide.what));
             }
             Err(why) => notes.push(format!("{name}: kept as predicted: {why}")),
         }
@@ -268,6 +355,54 @@ mod tests {
         let placed = panel.placed(Point::new(30.0, 30.0));
         assert_eq!(placed[0], Point::new(10.0, 0.0));
         assert_eq!(placed[2], Point::new(50.0, 60.0));
+    }
+
+    #[test]
+    fn a_sleeve_s_counterpart_is_the_other_side_s_and_a_front_half_s_the_other_half() {
+        let slot = |key: &str| CLASS_SLOTS.iter().position(|(k, _)| *k == key).unwrap();
+        assert_eq!(counterpart_slot(slot("sleeve_lf")), Some(slot("sleeve_rf")));
+        assert_eq!(counterpart_slot(slot("sleeve_rb")), Some(slot("sleeve_lb")));
+        assert_eq!(
+            counterpart_slot(slot("top_front")),
+            Some(slot("top_front_left"))
+        );
+        assert_eq!(
+            counterpart_slot(slot("top_front_left")),
+            Some(slot("top_front"))
+        );
+        assert_eq!(counterpart_slot(slot("top_back")), None);
+    }
+
+    #[test]
+    fn a_reflected_outline_keeps_its_sense_and_its_corners() {
+        // A right trapezoid, counter-clockwise: reflected either way it still runs
+        // counter-clockwise, centred, with a corner at each of its four reflected vertices.
+        let panel = Panel::polygon(
+            [(0.0, 0.0), (40.0, 0.0), (30.0, 60.0), (0.0, 60.0)]
+                .map(|(x, y)| Point::new(x, y))
+                .to_vec(),
+        );
+        for (axis, image) in [
+            (
+                0,
+                [(20.0, -30.0), (-20.0, -30.0), (-10.0, 30.0), (20.0, 30.0)],
+            ),
+            (
+                1,
+                [(-20.0, 30.0), (20.0, 30.0), (10.0, -30.0), (-20.0, -30.0)],
+            ),
+        ] {
+            let (outline, corners) = reflected(&panel, axis);
+            assert!(pattern::geometry::polygon_signed_area(&outline) > 0.0);
+            let mut at: Vec<(f64, f64)> = corners
+                .iter()
+                .map(|&k| (outline[k].x, outline[k].y))
+                .collect();
+            let mut want = image.to_vec();
+            at.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            want.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            assert_eq!(at, want, "axis {axis}");
+        }
     }
 
     #[test]

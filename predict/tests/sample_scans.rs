@@ -389,7 +389,8 @@ fn a_knee_length_skirt_ends_at_the_body_s_knee_and_wider_legs_widen_their_hems()
 }
 
 #[test]
-fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_and_size() {
+fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_and_size_and_its_left_front_the_right_one_reflected()
+ {
     let predictor = predictor();
     let (scan, first, plain) = predicted_as_page_does(&predictor, "tee");
     let hoods = 7..=8;
@@ -429,6 +430,18 @@ fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_and_size
             hood.size_cm
         );
     }
+    // The left front, which the scan does not show either, is the right front reflected (not
+    // a typical jacket's, 80 cm long on the tee's 56): the same size and area, give or take
+    // what truing moved.
+    let front = |slot: usize| panels_in(&hoodie, slot..=slot)[0].clone();
+    let (right, left) = (front(0), front(1));
+    let (a, b) = (right.area(), left.area());
+    assert!((a / b - 1.0).abs() < 0.02, "{a:.0} against {b:.0} cm²");
+    let (r, l) = (right.bounding_box().size(), left.bounding_box().size());
+    assert!(
+        (r.width / l.width - 1.0).abs() < 0.02 && (r.height / l.height - 1.0).abs() < 0.02,
+        "{r:?} against {l:?}"
+    );
     // Exactly the panels whose slots the tee's own prediction lacks (the hood, the hoodie's
     // open front).
     let (had, now) = (first.active_slots(), hoodie.active_slots());

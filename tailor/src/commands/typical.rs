@@ -15,7 +15,6 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use kurbo::Point;
 use kurbo::Size;
-use pattern::Panel;
 use pattern::classes::PANEL_CLASS_COUNT;
 use pattern::geometry::{points_bounds, polygon_contains};
 use predict::{TypicalOutlines, TypicalPanel};
@@ -104,25 +103,6 @@ fn cells_iou(a: &[u64], b: &[u64]) -> f64 {
     }
 }
 
-/// The index in `outline` (`panel` flattened) where each of the panel's edges starts, in loop
-/// order: the flattening passes through every corner, from the first.
-fn corner_indices(panel: &Panel, outline: &[Point]) -> Vec<usize> {
-    let mut from = 0;
-    panel
-        .edges
-        .iter()
-        .filter_map(|edge| {
-            let corner = panel.vertices[edge.start()];
-            let k = from
-                + outline[from..]
-                    .iter()
-                    .position(|p| p.distance(corner) < 1e-9)?;
-            from = k + 1;
-            Some(k)
-        })
-        .collect()
-}
-
 /// The index of the outline whose mean IoU with the others is highest.
 fn medoid(outlines: &[Vec<Point>]) -> Option<usize> {
     let cells: Vec<Vec<u64>> = outlines.iter().map(|o| covered_cells(o)).collect();
@@ -144,12 +124,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 continue;
             };
             let gathered = types.entry(garment_type.clone()).or_default();
-            let outline = panel.flatten(FLATTEN_CM);
+            let (outline, corners) = panel.flatten_with_corners(FLATTEN_CM);
             let r = points_bounds(&outline);
             gathered.widths.push(r.width());
             gathered.heights.push(r.height());
             if gathered.outlines.len() < args.per_slot {
-                gathered.corners.push(corner_indices(&panel, &outline));
+                gathered.corners.push(corners);
                 gathered.outlines.push(in_unit_box(&outline));
             }
         }
@@ -240,22 +220,5 @@ mod tests {
         let iou = cells_iou(&full, &half);
         // The triangle covers the cells below the diagonal: about half.
         assert!((iou - 0.5).abs() < 0.03, "{iou}");
-    }
-
-    #[test]
-    fn a_flattened_panel_s_corners_are_found_past_the_points_of_its_curved_edge() {
-        // A 40 cm square whose second edge bows out: its flattening puts points between the
-        // second and third corners.
-        let mut panel = Panel::polygon(square(40.0));
-        panel.edges[1].curve = pattern::Curve::Quadratic {
-            control: Point::new(0.5, 0.3),
-        };
-        let outline = panel.flatten(FLATTEN_CM);
-        let corners = corner_indices(&panel, &outline);
-        assert_eq!(corners.len(), 4);
-        assert!(corners[2] > corners[1] + 1, "{corners:?}");
-        for (corner, vertex) in corners.iter().zip(square(40.0)) {
-            assert_eq!(outline[*corner], vertex);
-        }
     }
 }
