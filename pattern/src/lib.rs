@@ -10,6 +10,7 @@ pub mod classes;
 pub mod curve;
 pub mod edge;
 pub mod export;
+pub mod fold;
 pub mod garment_sets;
 pub mod geometry;
 pub mod grading;

@@ -4,6 +4,7 @@
 //! [`PatternPredictor`] is the inference API the command line and the web app share.
 
 mod decode_memo;
+mod front_closing;
 mod garment_vote;
 mod instruction_prompt;
 mod outline;
@@ -15,6 +16,7 @@ mod stage;
 mod typical_outline;
 
 pub use decode_memo::{DECODE_MEMO_CAPACITY, DecodeMemo};
+pub use front_closing::close_front;
 pub use garment_vote::garment_vote;
 pub use instruction_prompt::instruction_prompt;
 pub use outline::{OutlineSource, learned_panel, mask_panel};

@@ -16,6 +16,7 @@ use pattern::{Panel, Pattern, Quaternion, Stitch, StitchSide, TruingReport, true
 use serde_json::json;
 
 use crate::decode_memo::DecodeMemo;
+use crate::front_closing::close_front;
 use crate::garment_vote::garment_vote;
 use crate::instruction_prompt::instruction_prompt;
 use crate::outline::{OutlineSource, learned_panel, mask_panel};
@@ -64,7 +65,8 @@ pub struct PredictedPattern {
     /// What each of the design's sketches did to its panel (one line each), or why not.
     pub sketched: Vec<String>,
     /// The panels given their slot's typical outline, the scan not showing them (see
-    /// [`apply_typical_outlines`]), one line each.
+    /// [`apply_typical_outlines`]), and a front an instruction closes ([`close_front`]), one
+    /// line each.
     pub typical: Vec<String>,
 }
 
@@ -291,7 +293,7 @@ impl PatternPredictor {
 }
 
 /// `predicted` with the panels that `scan` does not show given their slots' typical outlines
-/// ([`apply_typical_outlines`]), `instruction`'s sketched panels drawn along their sketches and
+/// ([`apply_typical_outlines`]), an open front it closes made whole ([`close_front`]), `instruction`'s sketched panels drawn along their sketches and
 /// its reshapes applied, each reported.
 fn drawn_and_reshaped(
     mut predicted: PredictedPattern,
@@ -300,6 +302,8 @@ fn drawn_and_reshaped(
 ) -> PredictedPattern {
     if let Some(shown) = scan.presence.as_deref().and_then(garment_vote) {
         predicted.typical = apply_typical_outlines(&mut predicted, &shown, instruction);
+        let closed = close_front(&mut predicted, &shown, instruction);
+        predicted.typical.extend(closed);
     }
     predicted.sketched = apply_sketches(&mut predicted, instruction);
     predicted.reshaped = apply_reshapes(&mut predicted, &instruction.reshapes);

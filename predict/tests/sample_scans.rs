@@ -449,6 +449,61 @@ fn a_hood_the_tee_s_scan_does_not_show_takes_its_slot_s_typical_outline_and_size
     assert_eq!(hoodie.typical.len(), unshown, "{:?}", hoodie.typical);
 }
 
+#[test]
+fn a_jacket_made_a_t_shirt_gets_a_whole_front_sewn_to_both_sides_of_the_back_and_both_sleeves() {
+    let predictor = predictor();
+    let (scan, first, plain) = predicted_as_page_does(&predictor, "jacket");
+    assert!(
+        !panels_in(&first, 1..=1).is_empty(),
+        "the jacket's open front"
+    );
+    let half_width = panels_in(&first, 0..=0)[0].bounding_box().width();
+    let instruction = interpret("make it a t-shirt").apply(&plain);
+    let tee = block_on(predictor.predict_instruction(&scan, &instruction, no_pause)).unwrap();
+    assert_valid(&tee, "make it a t-shirt");
+    assert!(panels_in(&tee, 1..=1).is_empty(), "no left front");
+    // The front as wide as the back (the network's own front was a half, 25 cm beside a 45 cm
+    // back) and twice the jacket's right front, give or take 15%.
+    let width = |slot: usize| panels_in(&tee, slot..=slot)[0].bounding_box().width();
+    let (front, back) = (width(0), width(2));
+    assert!(
+        (front / back - 1.0).abs() < 0.15,
+        "front {front:.1} cm, back {back:.1} cm"
+    );
+    assert!(
+        (front / (2.0 * half_width) - 1.0).abs() < 0.15,
+        "front {front:.1} cm, the jacket's half {half_width:.1} cm"
+    );
+    // Sewn at both shoulders, both sides and both armholes, the seams trued.
+    let sewn_to_front: Vec<&str> = tee
+        .pattern
+        .stitches
+        .iter()
+        .filter(|s| s.sides.iter().any(|side| side.panel == "top_front"))
+        .flat_map(|s| s.sides.iter().map(|side| side.panel.as_str()))
+        .filter(|p| *p != "top_front")
+        .collect();
+    let count = |panel: &str| sewn_to_front.iter().filter(|p| **p == panel).count();
+    assert_eq!(count("top_back"), 4, "{sewn_to_front:?}");
+    assert_eq!(
+        count("sleeve_lf") + count("sleeve_rf"),
+        2,
+        "{sewn_to_front:?}"
+    );
+    assert!(
+        tee.truing.worst_after_cm <= TRUE_WITHIN_CM,
+        "{:?}",
+        tee.truing
+    );
+    assert!(
+        tee.typical
+            .iter()
+            .any(|l| l.starts_with("top_front: closed")),
+        "{:?}",
+        tee.typical
+    );
+}
+
 /// How long (cm) the hem of `part` of `predicted` is round one opening.
 fn hem_round(predicted: &PredictedPattern, part: design::ReshapedPart) -> f64 {
     predict::hem_round(&predicted.pattern, &predicted.panel_slots, part).expect("a hem")
