@@ -42,7 +42,7 @@ pub fn close_front(
     {
         return None;
     }
-    let name = panel_of(predicted, FRONT)?;
+    let name = predicted.panel_in_slot(FRONT)?;
     let middle = body_middle(predicted);
     let pattern = &predicted.pattern;
     let half = &pattern.panels[&name];
@@ -97,18 +97,9 @@ pub fn close_front(
     ))
 }
 
-/// The name of `predicted`'s panel in `slot`.
-fn panel_of(predicted: &PredictedPattern, slot: usize) -> Option<String> {
-    predicted
-        .panel_slots
-        .iter()
-        .find(|(_, s)| *s == slot)
-        .map(|(n, _)| n.clone())
-}
-
 /// The body's middle (cm, the garment frame's x): the back's, else the frame's origin.
 fn body_middle(predicted: &PredictedPattern) -> f64 {
-    let Some(back) = panel_of(predicted, BACK) else {
+    let Some(back) = predicted.panel_in_slot(BACK) else {
         return 0.0;
     };
     let panel = &predicted.pattern.panels[&back];
@@ -149,7 +140,7 @@ fn edge_across(
         .find(|(n, _)| *n == partner.panel)?
         .1;
     let across = counterpart_slot(slot)
-        .and_then(|c| panel_of(predicted, c))
+        .and_then(|c| predicted.panel_in_slot(c))
         .unwrap_or_else(|| partner.panel.clone());
     let [x, y, z] = edge_middle_3d(pattern, &partner.panel, partner.edge);
     let target = [2.0 * middle - x, y, z];

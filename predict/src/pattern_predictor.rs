@@ -80,6 +80,14 @@ impl PredictedPattern {
         }
         active
     }
+
+    /// The name of the panel of class `slot`, if the pattern has one.
+    pub fn panel_in_slot(&self, slot: usize) -> Option<String> {
+        self.panel_slots
+            .iter()
+            .find(|(_, s)| *s == slot)
+            .map(|(name, _)| name.clone())
+    }
 }
 
 /// A scan encoded for editing, with the network's vote on which panels it has.

@@ -128,7 +128,7 @@ pub fn apply_sketches(predicted: &mut PredictedPattern, instruction: &Instructio
     let mut notes = Vec::new();
     let mut held: Vec<String> = Vec::new();
     for (slot, silhouette) in &sketches {
-        let Some(name) = panel_of_slot(predicted, *slot) else {
+        let Some(name) = predicted.panel_in_slot(*slot) else {
             notes.push(format!(
                 "the sketch of {} is not drawn: the pattern has no such panel",
                 slot_key(*slot)
@@ -170,7 +170,7 @@ pub fn apply_sketches(predicted: &mut PredictedPattern, instruction: &Instructio
     for name in &held {
         if let Some((slot, silhouette)) = sketches
             .iter()
-            .find(|(s, _)| panel_of_slot(predicted, *s).as_deref() == Some(*name))
+            .find(|(s, _)| predicted.panel_in_slot(*s).as_deref() == Some(*name))
         {
             let after = silhouette_iou(&predicted.pattern.panels[*name], silhouette.points());
             notes.push(format!(
@@ -198,15 +198,6 @@ fn draw_along(
     let after = silhouette_iou(&fitted, silhouette.points());
     predicted.pattern.panels.insert(name.to_string(), fitted);
     Ok((before, after))
-}
-
-/// The predicted panel of class `slot`, if any.
-fn panel_of_slot(predicted: &PredictedPattern, slot: usize) -> Option<String> {
-    predicted
-        .panel_slots
-        .iter()
-        .find(|(_, s)| *s == slot)
-        .map(|(name, _)| name.clone())
 }
 
 /// The class key of `slot` (`top_front`, `sleeve_lf`, …).

@@ -257,8 +257,7 @@ pub fn apply_typical_outlines(
         }
         let counterpart = counterpart_slot(slot)
             .filter(|&other| shown.get(other).copied().unwrap_or(false))
-            .and_then(|other| predicted.panel_slots.iter().find(|(_, s)| *s == other))
-            .map(|(other, _)| other.clone());
+            .and_then(|other| predicted.panel_in_slot(other));
         let guide = if let Some(other) = counterpart {
             let (outline, corners) = reflected_onto(
                 &predicted.pattern.panels[&other],
