@@ -125,12 +125,15 @@ pub fn fit_to_corners(
     let shift = (0..n)
         .min_by(|&a, &b| misfit(a).total_cmp(&misfit(b)))
         .unwrap_or(0);
+    let outline_loop = LoopByLength::new(outline);
+    let whole = outline_loop.walked[outline.len()].max(1e-12);
+    let share = |k: usize| outline_loop.walked[k] / whole;
     let mut fitted = panel.clone();
     for i in 0..n {
         let (from, to) = (corners[(i + shift) % n], corners[(i + shift + 1) % n]);
-        let piece = OpenPolyline::between(outline, from, to);
+        let (s0, span) = (share(from), (share(to) - share(from)).rem_euclid(1.0));
         fitted.vertices[panel.edges[i].start()] = outline[from];
-        fitted.edges[i].curve = curve_along(|t| piece.at(t));
+        fitted.edges[i].curve = curve_along(|t| outline_loop.at(s0 + span * t));
     }
     let flat = fitted.flatten(0.05);
     if polygon_self_intersects(&flat) || polygon_signed_area(&flat).abs() < 1e-9 {
@@ -305,48 +308,6 @@ fn panel_loop_by_length(panel: &Panel) -> (Vec<Point>, Vec<f64>) {
         .map(|l| l / walked.max(1e-12))
         .collect();
     (samples, shares)
-}
-
-/// An open polyline read by the share of its length.
-struct OpenPolyline {
-    points: Vec<Point>,
-    /// The length walked to each point, from the first.
-    walked: Vec<f64>,
-}
-
-impl OpenPolyline {
-    /// The piece of the closed loop `points` from index `from` round to index `to` (the whole
-    /// loop when they are equal).
-    fn between(points: &[Point], from: usize, to: usize) -> OpenPolyline {
-        let n = points.len();
-        let steps = match (to + n - from) % n {
-            0 => n,
-            k => k,
-        };
-        let points: Vec<Point> = (0..=steps).map(|k| points[(from + k) % n]).collect();
-        let mut walked = vec![0.0];
-        for pair in points.windows(2) {
-            walked.push(walked[walked.len() - 1] + pair[0].distance(pair[1]));
-        }
-        OpenPolyline { points, walked }
-    }
-
-    /// The point at share `t` (0 to 1) of the length.
-    fn at(&self, t: f64) -> Point {
-        let whole = self.walked[self.walked.len() - 1];
-        let target = t.clamp(0.0, 1.0) * whole;
-        let k = self
-            .walked
-            .partition_point(|&w| w < target)
-            .clamp(1, self.points.len() - 1);
-        let (w0, w1) = (self.walked[k - 1], self.walked[k]);
-        let u = if w1 - w0 > 1e-12 {
-            (target - w0) / (w1 - w0)
-        } else {
-            0.0
-        };
-        self.points[k - 1].lerp(self.points[k], u)
-    }
 }
 
 /// A closed polyline read by the share of its length.
