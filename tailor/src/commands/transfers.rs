@@ -48,7 +48,8 @@ use pattern::sketch_fit::{silhouette_iou, silhouette_of_steps};
 use pattern::templates::UNSEEN_TYPES;
 use pattern::{Panel, Pattern};
 use predict::{
-    PatternPredictor, PredictedPattern, hem_round, no_pause, panel_length, reshaped_part_of,
+    EncodedScan, PatternPredictor, PredictedPattern, hem_round, no_pause, panel_length,
+    reshaped_part_of,
 };
 use rand_chacha::ChaCha8Rng;
 use rand_chacha::rand_core::{RngCore, SeedableRng};
@@ -273,11 +274,12 @@ struct VariantScore {
 }
 
 /// Pair `pair`'s variant sketch: one of `source`'s panels (drawn by the pair's seed) drawn
-/// differently ([`variant_of`]) and sketched on the source's scan as [`sketch_instruction`]
-/// draws, jittered, at the variant panel's size give or take [`DRAWN_SIZE_ERROR`]. `None` when
-/// no variant is drawn.
+/// differently ([`variant_of`]) and sketched on the source's `scan` (`before` its prediction)
+/// as [`sketch_instruction`] draws, jittered, at the variant panel's size give or take
+/// [`DRAWN_SIZE_ERROR`]. `None` when no variant is drawn.
 fn sketch_variant(
     predictor: &PatternPredictor,
+    (scan, before): (&EncodedScan, &PredictedPattern),
     pair: usize,
     source: &TestItem,
 ) -> Result<Option<VariantScore>> {
@@ -296,10 +298,10 @@ fn sketch_variant(
         return Ok(None);
     };
     let drawn = &variant.pattern.panels[&chosen.name];
-    let r = points_bounds(&drawn.flatten(0.05));
+    let flat = drawn.flatten(0.05);
+    let r = points_bounds(&flat);
     let centre = r.center();
-    let outline: Vec<[f32; 2]> = drawn
-        .flatten(0.05)
+    let outline: Vec<[f32; 2]> = flat
         .iter()
         .map(|p| [(p.x - centre.x) as f32, (p.y - centre.y) as f32])
         .collect();
@@ -316,12 +318,11 @@ fn sketch_variant(
             extent_cm: (r.width().max(r.height()) * by_eye) as f32,
         }),
     };
-    let (scan, before) = block_on(predictor.predict_cloud(&source.cloud, no_pause))?;
     let instruction = Instruction::from_active(&before.active_slots())
         .with_slot(chosen.slot, SlotState::Sketch(sketch.clone()));
-    let after = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
+    let after = block_on(predictor.predict_instruction(scan, &instruction, no_pause))?;
     let (ours_before, ours_after): (BTreeMap<usize, &Panel>, BTreeMap<usize, &Panel>) = (
-        panels_by_slot(&before).collect(),
+        panels_by_slot(before).collect(),
         panels_by_slot(&after).collect(),
     );
     let mut score = VariantScore::default();
@@ -407,20 +408,19 @@ fn variant_row(scores: &[VariantScore], skipped: usize) -> Value {
     })
 }
 
-/// The results of pair number `pair`, in [`MODES`]' order: before, and after each way of
-/// personalizing.
+/// The results of pair number `pair`, in [`MODES`]' order: before (`before`, the source's
+/// `scan` predicted as the app does), and after each way of personalizing towards `target`.
 fn transfer(
     predictor: &PatternPredictor,
+    (scan, before): (&EncodedScan, &PredictedPattern),
     pair: usize,
-    source: &TestItem,
     target: &TestItem,
 ) -> Result<[TransferScore; MODES.len()]> {
-    let (scan, before) = block_on(predictor.predict_cloud(&source.cloud, no_pause))?;
     let from_active = Instruction::from_active(&before.active_slots());
     let said = |text: &str| -> Result<PredictedPattern> {
         let instruction = interpret(text).apply(&from_active);
         Ok(block_on(predictor.predict_instruction(
-            &scan,
+            scan,
             &instruction,
             no_pause,
         ))?)
@@ -439,7 +439,7 @@ fn transfer(
     // The drawing's own seed, apart from the pair's pick of target (seeded by the pair's number).
     let mut by_eye = ChaCha8Rng::seed_from_u64((pair as u64) | (1 << 32));
     let instruction = sketch_instruction(target, &mut by_eye);
-    let sketch = block_on(predictor.predict_instruction(&scan, &instruction, no_pause))?;
+    let sketch = block_on(predictor.predict_instruction(scan, &instruction, no_pause))?;
     let mut sketch_score = score(&sketch, &target.truth);
     sketch_score.fidelity = instruction
         .slots
@@ -454,7 +454,7 @@ fn transfer(
         })
         .collect();
     Ok([
-        score(&before, &target.truth),
+        score(before, &target.truth),
         score(&text, &target.truth),
         score(&text_lengths, &target.truth),
         score(&text_measures, &target.truth),
@@ -555,9 +555,13 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let mut scored: Vec<(bool, [TransferScore; MODES.len()])> = Vec::new();
     let (mut variants, mut no_variant) = (Vec::new(), 0);
     for (pair, &(source, target)) in pairs.iter().enumerate() {
-        let scores = transfer(&predictor, pair, &items[source], &items[target])
+        // The source's scan predicted as the app does, once for both tables.
+        let (scan, before) = block_on(predictor.predict_cloud(&items[source].cloud, no_pause))
+            .with_context(|| format!("predicting {source}"))?;
+        let predicted = (&scan, &before);
+        let scores = transfer(&predictor, predicted, pair, &items[target])
             .with_context(|| format!("the pair {source} -> {target}"))?;
-        match sketch_variant(&predictor, pair, &items[source])
+        match sketch_variant(&predictor, predicted, pair, &items[source])
             .with_context(|| format!("the variant sketch of {source}"))?
         {
             Some(score) => variants.push(score),
