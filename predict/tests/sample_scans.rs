@@ -512,19 +512,27 @@ fn hem_round(predicted: &PredictedPattern, part: design::ReshapedPart) -> f64 {
 #[test]
 fn a_hem_said_20_cm_wider_is_20_cm_wider_round_the_body_and_legs_4_cm_wider_round_each_leg() {
     let predictor = predictor();
-    let (dress, wider) = before_and_after(&predictor, "dress", "skirt hem 20 cm wider");
-    let skirt = design::ReshapedPart::Skirt;
-    let gained = hem_round(&wider, skirt) - hem_round(&dress, skirt);
-    assert!(
-        (gained - 20.0).abs() <= 1.0,
-        "the skirt's hem gained {gained:.1} cm"
+    // Each prompt on its sample, the part and what its hem must gain round one opening (cm).
+    let widened = |sample: &str, prompt: &str, part: design::ReshapedPart, want: f64| {
+        let (before, after) = before_and_after(&predictor, sample, prompt);
+        let gained = hem_round(&after, part) - hem_round(&before, part);
+        assert!(
+            (gained - want).abs() <= 1.0,
+            "{prompt}: the hem gained {gained:.1} cm round"
+        );
+        (before, after)
+    };
+    widened(
+        "dress",
+        "skirt hem 20 cm wider",
+        design::ReshapedPart::Skirt,
+        20.0,
     );
-    let (pants, wider) = before_and_after(&predictor, "pants_straight_sides", "legs 4 cm wider");
-    let legs = design::ReshapedPart::Legs;
-    let gained = hem_round(&wider, legs) - hem_round(&pants, legs);
-    assert!(
-        (gained - 4.0).abs() <= 1.0,
-        "each leg's hem gained {gained:.1} cm"
+    let (pants, wider) = widened(
+        "pants_straight_sides",
+        "legs 4 cm wider",
+        design::ReshapedPart::Legs,
+        4.0,
     );
     // Two legs: the four leg panels' hems together gained twice as much.
     let down = |p: &pattern::Panel| pattern::reshape::panel_direction(p, [0.0, -1.0, 0.0]).unwrap();

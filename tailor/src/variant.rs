@@ -156,6 +156,11 @@ mod tests {
         let moves = farthest_moves(&variant.pattern, &tee);
         assert!(moves["lfsleeve"] >= LEAST_CHANGE_CM, "{moves:?}");
         assert!(variant.changed.contains(&"lfsleeve".to_string()));
+        for (name, moved) in &moves {
+            if name != "lfsleeve" && !follow.contains(name) {
+                assert!(*moved <= CHANGED_CM, "{name} moved {moved} cm");
+            }
+        }
         // With the sleeve alone allowed to change, the tee's parameters that act on it all act
         // on other panels too: no variant.
         let mut rng = ChaCha8Rng::seed_from_u64(3);
@@ -164,11 +169,15 @@ mod tests {
 
     #[test]
     fn a_garment_its_template_does_not_remake_gets_no_variant() {
+        // The same tee and allowance as above, which has a variant, but for one front corner
+        // moved by 1 cm.
         let mut tee = sample(&template("tee").unwrap(), 11).unwrap();
         let front = tee.panels.get_mut("front").unwrap();
         front.vertices[0].x += 1.0;
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let follow = ["rfsleeve".to_string()];
+        let follow: Vec<String> = ["rfsleeve", "lbsleeve", "rbsleeve", "front", "back"]
+            .map(String::from)
+            .to_vec();
         assert!(variant_of(&tee, "tee", "lfsleeve", &follow, &mut rng).is_none());
         assert!(variant_of(&tee, "no such type", "lfsleeve", &follow, &mut rng).is_none());
     }
