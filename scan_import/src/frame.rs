@@ -162,9 +162,10 @@ pub struct FrameChoice {
     pub unit: Option<Unit>,
     /// The file's direction that is up, or `None` to assume +Y, or +Z for a scan long along Z.
     pub up: Option<Direction>,
-    /// Whether to swap front and back (a half turn about the vertical) after facing.
+    /// Whether to swap front and back: a half turn about the vertical, applied last, so that it
+    /// turns the garment as it stands after the quarter turns.
     pub flip: bool,
-    /// Quarter turns about the model's axes, applied last, in order.
+    /// Quarter turns about the model's axes, in order, after facing and before the flip.
     pub turns: Vec<Axis>,
 }
 
@@ -350,11 +351,9 @@ pub fn to_model_frame(
     let (yaw, facing_note) = facing_turn(mesh);
     steps.push(facing_note);
     let mut later = yaw;
-    // 3. The user's flip and quarter turns, about the model's axes.
-    if choice.flip {
-        later = Mat3::from_rotation_y(PI) * later;
-        steps.push("front and back: swapped, as chosen".into());
-    }
+    // 3. The user's quarter turns, about the model's axes, then the flip about the vertical
+    // the garment has after them (before them, a garment stood up by a turn about X was
+    // flipped upside down).
     for axis in &choice.turns {
         later = axis.quarter_turn() * later;
     }
@@ -364,6 +363,10 @@ pub fn to_model_frame(
             "turned a quarter about {}, as chosen",
             names.join(", then ")
         ));
+    }
+    if choice.flip {
+        later = Mat3::from_rotation_y(PI) * later;
+        steps.push("front and back: swapped, as chosen".into());
     }
     rotate(mesh, later);
     rotation = later * rotation;
@@ -503,9 +506,32 @@ mod tests {
             "unit: decimetres, as chosen; rescaled to centimetres"
         );
         assert_eq!(notes[1], "up axis: +X, as chosen; rotated to +Y up");
-        assert_eq!(notes[3], "front and back: swapped, as chosen");
-        assert_eq!(notes[4], "turned a quarter about Y, then Y, as chosen");
+        assert_eq!(notes[3], "turned a quarter about Y, then Y, as chosen");
+        assert_eq!(notes[4], "front and back: swapped, as chosen");
         assert_is_the_shape_in_cm(&mesh);
+    }
+
+    #[test]
+    fn a_garment_stood_up_by_a_turn_is_flipped_about_its_new_vertical() {
+        // Lying on its back: the tee's front faces the file's +Y and its top the file's −Z.
+        let lying = tee_like(|[x, y, z]| [x, z, -y]);
+        let stood = FrameChoice {
+            up: Some(Direction::PlusY),
+            turns: vec![Axis::X],
+            ..FrameChoice::default()
+        };
+        let flipped = FrameChoice {
+            flip: true,
+            ..stood.clone()
+        };
+        let (mut unflipped_mesh, mut flipped_mesh) = (lying.clone(), lying);
+        to_model_frame(&mut unflipped_mesh, &stood, &mut vec![]).unwrap();
+        to_model_frame(&mut flipped_mesh, &flipped, &mut vec![]).unwrap();
+        // The flip keeps every point's height and swaps left with right and front with back.
+        for (p, q) in unflipped_mesh.positions.iter().zip(&flipped_mesh.positions) {
+            let swapped = Vec3::new(-p[0], p[1], -p[2]);
+            assert!(swapped.distance(Vec3::from(*q)) < 1e-3, "{p:?} {q:?}");
+        }
     }
 
     #[test]
