@@ -9,11 +9,25 @@ use crate::mesh::ScanMesh;
 use crate::spread::Spread;
 
 /// The widest horizontal spread must be this many times the narrowest (in standard deviation)
-/// before the scan is turned; a rounder spread (a skirt) says nothing about its facing.
+/// before the scan is turned; a rounder spread says nothing about its facing. This was 1.3, and
+/// 9 of the 44 validation garments of val9001 were left as the file had them, so they reached
+/// the network turned when the file was. At 1.05 (with [`LOOSE_TURN_TOLERANCE_DEG`]), of the
+/// validation garments written turned 35° and −60° (`tailor frames`, val9001 and val9002, splits
+/// `valid` and `valid_unseen`, 143 garments), 99 to 100% give the slot set of the unturned file
+/// (82.8 to 92.9% at 1.3); 1.02 and 1.0 gave the same figures.
+const ROUND_SPREAD_RATIO: f64 = 1.05;
+
+/// A spread at least this many times as wide as deep has a clear widest direction; a rounder
+/// one's runs up to 19° off its garment's left-to-right in the validation garments' own files.
 const CLEAR_SPREAD_RATIO: f64 = 1.3;
 
 /// Turns smaller than this many degrees are left alone: the garment already faces the model.
 const TURN_TOLERANCE_DEG: f64 = 10.0;
+
+/// The same for a spread rounder than [`CLEAR_SPREAD_RATIO`], whose widest direction is less
+/// sure: above the 19° by which such garments' widest directions ran off in their own files
+/// (val9001 and val9002 validation splits), so that none of them is turned.
+const LOOSE_TURN_TOLERANCE_DEG: f64 = 20.0;
 
 /// The angle in radians, from +X towards +Z, of the mesh's widest horizontal direction (the
 /// major axis of its area-weighted surface in the XZ plane), and how many times wider than the
@@ -29,8 +43,10 @@ fn widest_direction(mesh: &ScanMesh) -> Option<(f64, f64)> {
     Some((angle, (major / minor).sqrt()))
 }
 
-/// The turn about +Y that brings `mesh`'s widest horizontal direction onto X, when that
-/// direction is clear and more than [`TURN_TOLERANCE_DEG`] off (else none), and a note on it.
+/// The turn about +Y that brings `mesh`'s widest horizontal direction onto X, when the spread
+/// is not round and that direction is more than [`TURN_TOLERANCE_DEG`] off
+/// ([`LOOSE_TURN_TOLERANCE_DEG`] for a spread that is not clearly wider than deep), else none,
+/// and a note on it.
 pub fn facing_turn(mesh: &ScanMesh) -> (Mat3, String) {
     let Some((angle, ratio)) = widest_direction(mesh) else {
         return (
@@ -39,13 +55,18 @@ pub fn facing_turn(mesh: &ScanMesh) -> (Mat3, String) {
         );
     };
     let degrees = angle.to_degrees();
-    if ratio < CLEAR_SPREAD_RATIO {
+    if ratio < ROUND_SPREAD_RATIO {
         let note = format!(
             "facing: as in the file (its horizontal spread is nearly round, {ratio:.2} to 1)"
         );
         return (Mat3::IDENTITY, note);
     }
-    if degrees.abs() <= TURN_TOLERANCE_DEG {
+    let tolerance = if ratio < CLEAR_SPREAD_RATIO {
+        LOOSE_TURN_TOLERANCE_DEG
+    } else {
+        TURN_TOLERANCE_DEG
+    };
+    if degrees.abs() <= tolerance {
         let note = "facing: as in the file (widest left to right, front towards +Z)".into();
         return (Mat3::IDENTITY, note);
     }
@@ -103,6 +124,26 @@ mod tests {
         let (turn, note) = facing_turn(&cross(4.0, 160.0, 30.0));
         assert_eq!(turn, Mat3::IDENTITY);
         assert!(note.starts_with("facing: as in the file"), "{note}");
+    }
+
+    #[test]
+    fn a_spread_a_little_wider_than_deep_is_turned_when_far_enough_off() {
+        let (_, ratio) = widest_direction(&cross(50.0, 140.0, 120.0)).unwrap();
+        assert!(
+            (ROUND_SPREAD_RATIO..CLEAR_SPREAD_RATIO).contains(&ratio),
+            "{ratio}"
+        );
+        let mut mesh = cross(50.0, 140.0, 120.0);
+        let (turn, note) = facing_turn(&mesh);
+        turn_mesh(&mut mesh, turn);
+        let (angle, _) = widest_direction(&mesh).unwrap();
+        assert!(angle.to_degrees().abs() < 1.0, "{}", angle.to_degrees());
+        assert!(note.starts_with("facing: turned"), "{note}");
+        // 15° off is within the looser tolerance of a spread this round, not that of a long one.
+        let (turn, note) = facing_turn(&cross(15.0, 140.0, 120.0));
+        assert_eq!(turn, Mat3::IDENTITY, "{note}");
+        let (turn, _) = facing_turn(&cross(15.0, 160.0, 30.0));
+        assert_ne!(turn, Mat3::IDENTITY);
     }
 
     #[test]
