@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::bounds::Bounds;
 use crate::error::ImportError;
 use crate::facing::facing_turn;
+use crate::hanging::facing_area;
 use crate::mesh::ScanMesh;
 use crate::rims::rim_run;
 use crate::spread::Spread;
@@ -230,9 +231,6 @@ impl Frame {
     }
 }
 
-/// How much longer along Z than along Y a Z-up scan's box is.
-const Z_UP_RATIO: f32 = 1.5;
-
 /// The thinnest principal spread (variance) must be this share of the middle one to be taken
 /// for the garment's depth, which is horizontal.
 const THIN_SHARE: f64 = 0.5;
@@ -258,8 +256,9 @@ const RIM_SHARE_OF_HEIGHT: f64 = 1.0;
 /// The up axis of `mesh` (file axes), +Y or +Z, and why: a garment's thinnest spread (its
 /// depth, front to back) is horizontal, so the up axis is the one it lies across; where that
 /// does not decide, the one its open rims (waist, hems, which hang level) run across; failing
-/// both, +Z for a box much longer along Z than along Y (Blender's and 3D scanners' convention)
-/// and +Y (glTF's) otherwise.
+/// both, the one less of its surface faces along, since cloth hangs ([`facing_area`]; before,
+/// +Z for a box much longer along Z than along Y, which read a short wide skirt lying down);
+/// +Y (glTF's standard) for a surface that faces both ways alike.
 fn assumed_up(mesh: &ScanMesh, size: [f32; 3]) -> (Direction, &'static str) {
     if let Some(spread) = Spread::of(mesh) {
         let [(longest, _), (middle, _), (thinnest, depth)] = spread.principal_axes();
@@ -296,10 +295,17 @@ fn assumed_up(mesh: &ScanMesh, size: [f32; 3]) -> (Direction, &'static str) {
             );
         }
     }
-    let [x, y, z] = size;
-    let (y_smallest, z_longest) = (y <= x.min(z), z >= x.max(y));
-    if z >= Z_UP_RATIO * y && (y_smallest || z_longest) {
-        (Direction::PlusZ, "it is much longer along Z than along Y")
+    let facing = facing_area(mesh);
+    if facing.z < facing.y {
+        (
+            Direction::PlusZ,
+            "its surface hangs: less of it faces along Z than along Y",
+        )
+    } else if facing.y < facing.z {
+        (
+            Direction::PlusY,
+            "its surface hangs: less of it faces along Y than along Z",
+        )
     } else {
         (Direction::PlusY, "glTF's standard")
     }
@@ -480,7 +486,7 @@ mod tests {
             notes[..2],
             [
                 "unit: metres (glTF's standard), converted to centimetres",
-                "up axis: +Y (glTF's standard)"
+                "up axis: +Y (its surface hangs: less of it faces along Y than along Z)"
             ]
         );
     }

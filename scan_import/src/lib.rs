@@ -16,6 +16,7 @@ mod extensions;
 mod facing;
 mod frame;
 mod garment_check;
+mod hanging;
 mod limits;
 mod mesh;
 mod read;

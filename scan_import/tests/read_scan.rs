@@ -209,7 +209,7 @@ fn every_sample_is_read_with_its_up_axis_given_y_up_or_z_up() {
                 j["nodes"][0]["rotation"] = json!(rotation.to_array());
             });
             let mesh = read_scan(&file).unwrap_or_else(|e| panic!("{name}, {up}: {e}"));
-            // A file whose shape and rims do not decide is read as glTF's standard has it (Y up).
+            // A file whose surface faces both ways alike is read as glTF's standard has it (Y up).
             if up == "Z up" {
                 if mesh.notes[1].contains("glTF's standard") {
                     continue;
@@ -224,9 +224,10 @@ fn every_sample_is_read_with_its_up_axis_given_y_up_or_z_up() {
             );
         }
     }
-    // Every Z-up sample but the sleeveless tee (its armholes run up as far as its hem runs
-    // across) is decided by its shape or its rims; the wide eight-panel skirt by its rims.
-    assert!(decided >= 18, "{decided}");
+    // Every Z-up sample is decided: by its shape, by its rims (the wide eight-panel skirt), or
+    // by how its surface hangs (the sleeveless tee, whose armholes run up as far as its hem
+    // runs across).
+    assert_eq!(decided, 19);
 }
 
 #[test]
