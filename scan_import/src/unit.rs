@@ -192,14 +192,40 @@ impl fmt::Display for Extent {
     }
 }
 
-/// The unit that gives a garment of `extent` (in the file's units) a human size: the first
-/// standard unit that does, or else a scene unit (two significant digits) that gives it a
-/// typical garment's size; why none does otherwise.
+/// How much nearer a typical garment's size (in summed log misfit) a later standard unit must
+/// make a garment than an earlier one that also gives it a human size, to be taken instead.
+/// Centimetres and inches differ by 2.54, and a large garment in inches (a full skirt, a
+/// jacket) often reads as a small one in cm. Over the inch files of the validation garments
+/// (`tailor frames`, val9001, val9002 and ds3's validation splits, 319), 0.6 took those read as
+/// their own unit from 304 to 310 and moved no file in cm; 0.3 and 0 took one cm file in ds3
+/// for inches.
+const LATER_UNIT_MARGIN: f32 = 0.6;
+
+/// How far `extent` (cm) is from a typical garment's: Σ |ln(typical / side)| over its sides.
+fn typical_misfit(extent: Extent) -> f32 {
+    let side = |typical: f32, side: f32| (typical / side.max(f32::MIN_POSITIVE)).ln().abs();
+    side(TYPICAL_CM.across, extent.across)
+        + side(TYPICAL_CM.tall, extent.tall)
+        + side(TYPICAL_CM.deep, extent.deep)
+}
+
+/// The unit that gives a garment of `extent` (in the file's units) a human size: of the
+/// standard units that do, the first, unless a later one brings it nearer a typical garment's
+/// size by more than [`LATER_UNIT_MARGIN`]; or else a scene unit (two significant digits) that
+/// gives it a typical garment's size; why none does otherwise.
 pub fn human_unit(extent: Extent) -> Result<Unit, String> {
-    if let Some(unit) = STANDARD_UNITS
-        .into_iter()
-        .find(|&u| extent.in_cm(u).is_human())
-    {
+    let mut best: Option<(Unit, f32)> = None;
+    for unit in STANDARD_UNITS {
+        let in_cm = extent.in_cm(unit);
+        if !in_cm.is_human() {
+            continue;
+        }
+        let misfit = typical_misfit(in_cm);
+        if best.is_none_or(|(_, best_misfit)| misfit < best_misfit - LATER_UNIT_MARGIN) {
+            best = Some((unit, misfit));
+        }
+    }
+    if let Some((unit, _)) = best {
         return Ok(unit);
     }
     // The scale whose log misfit to the typical extent, summed over the three sides, is least.
@@ -306,6 +332,31 @@ mod tests {
             1.0 / 2.54,
         );
         assert_eq!(human_unit(hood_in), Ok(Unit::Inches));
+    }
+
+    #[test]
+    fn a_full_skirt_in_inches_is_read_in_inches_and_a_small_one_in_cm_stays_in_cm() {
+        // A short full skirt, 90 × 60 × 45 cm: in inches 35.4 × 23.6 × 17.7, which is human
+        // read as cm too (just), but much further from a typical garment's size (summed log
+        // misfit 2.56 read as cm, 0.68 read as inches).
+        let full_in = scaled(
+            Extent {
+                across: 90.0,
+                tall: 60.0,
+                deep: 45.0,
+            },
+            1.0 / 2.54,
+        );
+        assert!(full_in.in_cm(Unit::Centimetres).is_human());
+        assert_eq!(human_unit(full_in), Ok(Unit::Inches));
+        // A 45 × 40 × 30 cm skirt is human in inches as well, but nearer a typical garment in cm.
+        let small_cm = Extent {
+            across: 45.0,
+            tall: 40.0,
+            deep: 30.0,
+        };
+        assert!(small_cm.in_cm(Unit::Inches).is_human());
+        assert_eq!(human_unit(small_cm), Ok(Unit::Centimetres));
     }
 
     #[test]
