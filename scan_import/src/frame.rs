@@ -1,5 +1,5 @@
 //! Bringing a scan to the model's frame (cm, +Y up, widest left to right, front towards +Z):
-//! its up axis, its facing, the user's flip and quarter turns, then its unit, each assumed
+//! its up axis, its facing, the user's quarter turns and flip, then its unit, each assumed
 //! from the scan or as the user chose.
 
 use std::f32::consts::{FRAC_PI_2, PI};
@@ -161,7 +161,7 @@ impl Axis {
 pub struct FrameChoice {
     /// The file's unit, or `None` to take the one that gives a garment a human size.
     pub unit: Option<Unit>,
-    /// The file's direction that is up, or `None` to assume +Y, or +Z for a scan long along Z.
+    /// The file's direction that is up, or `None` to assume it from the scan (+Y or +Z).
     pub up: Option<Direction>,
     /// Whether to swap front and back: a half turn about the vertical, applied last, so that it
     /// turns the garment as it stands after the quarter turns.
@@ -325,7 +325,7 @@ fn bounds_of(mesh: &ScanMesh) -> Result<Bounds, ImportError> {
 }
 
 /// Brings `mesh` (in the file's units and axes) to the model's frame as `choice` says and the
-/// scan suggests, noting each assumption: unit, up axis, facing, then any flip and turns.
+/// scan suggests, noting each assumption: unit, up axis, facing, then any turns and flip.
 pub fn to_model_frame(
     mesh: &mut ScanMesh,
     choice: &FrameChoice,

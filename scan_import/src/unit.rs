@@ -201,12 +201,20 @@ impl fmt::Display for Extent {
 /// for inches.
 const LATER_UNIT_MARGIN: f32 = 0.6;
 
+/// ln(typical / side) for each side of `extent` (across, tall, deep): how many times (in log)
+/// a typical garment's side is longer.
+fn log_ratios_to_typical(extent: Extent) -> [f32; 3] {
+    let ratio = |typical: f32, side: f32| (typical / side.max(f32::MIN_POSITIVE)).ln();
+    [
+        ratio(TYPICAL_CM.across, extent.across),
+        ratio(TYPICAL_CM.tall, extent.tall),
+        ratio(TYPICAL_CM.deep, extent.deep),
+    ]
+}
+
 /// How far `extent` (cm) is from a typical garment's: Σ |ln(typical / side)| over its sides.
 fn typical_misfit(extent: Extent) -> f32 {
-    let side = |typical: f32, side: f32| (typical / side.max(f32::MIN_POSITIVE)).ln().abs();
-    side(TYPICAL_CM.across, extent.across)
-        + side(TYPICAL_CM.tall, extent.tall)
-        + side(TYPICAL_CM.deep, extent.deep)
+    log_ratios_to_typical(extent).iter().map(|r| r.abs()).sum()
 }
 
 /// The unit that gives a garment of `extent` (in the file's units) a human size: of the
@@ -229,11 +237,7 @@ pub fn human_unit(extent: Extent) -> Result<Unit, String> {
         return Ok(unit);
     }
     // The scale whose log misfit to the typical extent, summed over the three sides, is least.
-    let log_ratio = |typical: f32, side: f32| (typical / side.max(f32::MIN_POSITIVE)).ln();
-    let mean_log = (log_ratio(TYPICAL_CM.across, extent.across)
-        + log_ratio(TYPICAL_CM.tall, extent.tall)
-        + log_ratio(TYPICAL_CM.deep, extent.deep))
-        / 3.0;
+    let mean_log = log_ratios_to_typical(extent).iter().sum::<f32>() / 3.0;
     let scene = Unit::Scene(two_significant_digits(mean_log.exp()));
     if (SCENE_CM.0..=SCENE_CM.1).contains(&scene.cm()) && extent.in_cm(scene).is_human() {
         return Ok(scene);
